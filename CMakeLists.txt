@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.22)
+project(retarget2d VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the solver and the mesher are the product's hot paths.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(RETARGET2D_BUILD_TESTS "Build the tests and benchmarks" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenMesh REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GIF REQUIRED IMPORTED_TARGET libgif)
+
+# Warnings on everywhere, as errors nowhere: a new compiler's new warning must not break a user's build.
+add_library(retarget2d_warnings INTERFACE)
+# OpenMesh's property arrays push default-constructed (uninitialised) vectors, which GCC 12 reports from
+# inside libstdc++ on every file that grows a mesh; the values are always overwritten before use.
+target_compile_options(retarget2d_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-maybe-uninitialized)
+
+add_subdirectory(core)
+add_subdirectory(viewer)
+
+if(RETARGET2D_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,16 @@
+#pragma once
+#include <string>
+
+// One function per sub-command: the argument parser (main.cpp) fills the options and calls it. Each
+// returns the exit code and throws InputError for bad input.
+namespace retarget2d::cli {
+
+struct MeshArgs {
+  std::string image, output;
+  int triangles = 500;
+  double min_angle = 20.7;
+  bool json = false;
+};
+int mesh_command(const MeshArgs& args);
+
+} // namespace retarget2d::cli

@@ -1,0 +1,135 @@
+#include "retarget2d/image/foreground_mask.h"
+
+#include "retarget2d/error.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <vector>
+
+namespace retarget2d {
+namespace {
+
+// Alpha counts when at least this fraction of pixels is transparent; an opaque alpha channel says nothing.
+constexpr double kMeaningfulAlphaFraction = 0.001;
+// A colour difference from the background under this (out of 255) is never foreground: JPEG noise and
+// paper texture stay background even when Otsu's threshold, on a nearly uniform image, falls lower.
+constexpr double kMinColourDifference = 24;
+// A character that fills more of its image than this has no outline to trace.
+constexpr double kMaxForegroundFraction = 0.995;
+// Fewer foreground pixels than this cannot carry a mesh of quality triangles.
+constexpr double kMinForegroundPixels = 64;
+
+cv::Mat alpha_mask(const cv::Mat& bgra) {
+  cv::Mat alpha, mask;
+  cv::extractChannel(bgra, alpha, 3);
+  cv::threshold(alpha, mask, 127, 255, cv::THRESH_BINARY);
+  return mask;
+}
+
+double transparent_fraction(const cv::Mat& bgra) {
+  cv::Mat alpha;
+  cv::extractChannel(bgra, alpha, 3);
+  return static_cast<double>(cv::countNonZero(alpha < 128)) / static_cast<double>(alpha.total());
+}
+
+// Per-channel median of the one-pixel frame of the image.
+cv::Vec3b border_colour(const cv::Mat& bgr) {
+  std::vector<uchar> channel[3];
+  auto add = [&](int r, int c) {
+    const cv::Vec3b& p = bgr.at<cv::Vec3b>(r, c);
+    for (int k = 0; k < 3; ++k) channel[k].push_back(p[k]);
+  };
+  for (int c = 0; c < bgr.cols; ++c) add(0, c), add(bgr.rows - 1, c);
+  for (int r = 1; r + 1 < bgr.rows; ++r) add(r, 0), add(r, bgr.cols - 1);
+  cv::Vec3b out;
+  for (int k = 0; k < 3; ++k) {
+    auto mid = channel[k].begin() + channel[k].size() / 2;
+    std::nth_element(channel[k].begin(), mid, channel[k].end());
+    out[k] = *mid;
+  }
+  return out;
+}
+
+cv::Mat colour_mask(const cv::Mat& bgra) {
+  cv::Mat bgr;
+  cv::cvtColor(bgra, bgr, cv::COLOR_BGRA2BGR);
+  const cv::Vec3b bg = border_colour(bgr);
+  cv::Mat diff;
+  cv::absdiff(bgr, cv::Scalar(bg[0], bg[1], bg[2]), diff);
+  // Largest channel difference, so a red character on a green background counts as much as black on white.
+  std::vector<cv::Mat> ch;
+  cv::split(diff, ch);
+  cv::Mat d = cv::max(cv::max(ch[0], ch[1]), ch[2]);
+  cv::Mat mask;
+  const double otsu = cv::threshold(d, mask, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+  if (otsu < kMinColourDifference) cv::threshold(d, mask, kMinColourDifference, 255, cv::THRESH_BINARY);
+  return mask;
+}
+
+// Fills the background components enclosed by the character that are smaller than `max_area`. Background
+// is 4-connected, the complement of 8-connected foreground, so a diagonal gap in the outline seals a hole.
+void fill_small_holes(cv::Mat& mask, double max_area, int& filled, int& kept) {
+  cv::Mat padded;
+  cv::copyMakeBorder(mask, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  cv::Mat background = padded == 0;
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(background, labels, stats, centroids, 4, CV_32S);
+  const int outside = labels.at<int>(0, 0);
+  std::vector<uchar> fill(n, 0);
+  for (int i = 1; i < n; ++i) {
+    if (i == outside) continue;
+    if (stats.at<int>(i, cv::CC_STAT_AREA) < max_area) fill[i] = 1, ++filled;
+    else ++kept;
+  }
+  for (int r = 0; r < mask.rows; ++r) {
+    const int* l = labels.ptr<int>(r + 1) + 1;
+    uchar* m = mask.ptr<uchar>(r);
+    for (int c = 0; c < mask.cols; ++c)
+      if (fill[l[c]]) m[c] = 255;
+  }
+}
+
+bool touches_border(const cv::Mat& mask) {
+  const int last_row = mask.rows - 1, last_col = mask.cols - 1;
+  return cv::countNonZero(mask.row(0)) || cv::countNonZero(mask.row(last_row)) || cv::countNonZero(mask.col(0)) ||
+         cv::countNonZero(mask.col(last_col));
+}
+
+} // namespace
+
+cv::Mat largest_component(const cv::Mat& mask) {
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  int best = 0, best_area = 0;
+  for (int i = 1; i < n; ++i)
+    if (stats.at<int>(i, cv::CC_STAT_AREA) > best_area) best = i, best_area = stats.at<int>(i, cv::CC_STAT_AREA);
+  if (best == 0) return cv::Mat::zeros(mask.size(), CV_8U);
+  return labels == best;
+}
+
+ForegroundMask foreground_mask(const Image& image, const MaskOptions& options) {
+  ForegroundMask out;
+  const bool use_alpha = image.has_alpha && transparent_fraction(image.bgra) >= kMeaningfulAlphaFraction;
+  out.source = use_alpha ? ForegroundMask::Source::Alpha : ForegroundMask::Source::Colour;
+  cv::Mat raw = use_alpha ? alpha_mask(image.bgra) : colour_mask(image.bgra);
+
+  const double raw_count = cv::countNonZero(raw);
+  if (raw_count < kMinForegroundPixels)
+    throw InputError(use_alpha ? "no foreground: the image is transparent everywhere"
+                               : "no foreground: nothing differs from the background colour of the border");
+  if (raw_count > kMaxForegroundFraction * static_cast<double>(raw.total()))
+    throw InputError("the foreground covers the whole image: nothing to outline");
+
+  out.mask = largest_component(raw);
+  const double area = cv::countNonZero(out.mask);
+  fill_small_holes(out.mask, options.fill_hole_fraction * area, out.holes_filled, out.holes_kept);
+  out.area = cv::countNonZero(out.mask);
+  if (out.area < kMinForegroundPixels)
+    throw InputError("no foreground large enough to mesh (the largest part has " +
+                     std::to_string(static_cast<int>(out.area)) + " pixels)");
+  out.touches_border = touches_border(out.mask);
+  return out;
+}
+
+} // namespace retarget2d

@@ -1,0 +1,31 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Where the real public data lives: ../shared/data beside the checkout unless RETARGET2D_SHARED_DATA says
+# otherwise at run time. Tests that need it skip themselves when it is absent.
+set(RETARGET2D_SHARED_DATA_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data")
+
+add_library(retarget2d_test_support STATIC support/test_support.cpp)
+target_include_directories(retarget2d_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(retarget2d_test_support PUBLIC retarget2d::core GTest::gtest PRIVATE PkgConfig::GIF retarget2d_warnings)
+target_compile_definitions(retarget2d_test_support PRIVATE
+  RETARGET2D_SHARED_DATA_DEFAULT="${RETARGET2D_SHARED_DATA_DEFAULT}"
+  RETARGET2D_CLI="$<TARGET_FILE:retarget2d>")
+
+# One executable per pipeline folder, mirroring core/.
+function(retarget2d_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE retarget2d_test_support GTest::gtest_main retarget2d_warnings)
+  gtest_discover_tests(${name}
+    DISCOVERY_MODE PRE_TEST
+    PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+endfunction()
+
+retarget2d_test(test_image image/read_image_test.cpp image/foreground_mask_test.cpp)
+retarget2d_test(test_mesh mesh/outline_test.cpp mesh/triangulate_outline_test.cpp mesh/mesh_from_image_test.cpp
+  mesh/real_data_test.cpp)
+retarget2d_test(test_io io/mesh_io_test.cpp)
+retarget2d_test(test_cli cli/mesh_command_test.cpp)
+add_dependencies(test_cli retarget2d)
+
+add_subdirectory(bench)

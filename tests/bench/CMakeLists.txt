@@ -1,0 +1,4 @@
+# Benchmarks print figures; they are built with the tests but not run by CTest (this machine is shared
+# and noisy: speed goals live here, not in timed tests).
+add_executable(bench_mesh bench_mesh.cpp)
+target_link_libraries(bench_mesh PRIVATE retarget2d_test_support retarget2d_warnings)

@@ -1,0 +1,99 @@
+#include "retarget2d/error.h"
+#include "retarget2d/image/foreground_mask.h"
+#include "support/test_support.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+using namespace retarget2d;
+
+namespace {
+
+Image opaque(const cv::Mat& bgr) {
+  Image im;
+  cv::cvtColor(bgr, im.bgra, cv::COLOR_BGR2BGRA);
+  return im;
+}
+
+double iou(const cv::Mat& a, const cv::Mat& b) {
+  return static_cast<double>(cv::countNonZero(a & b)) / cv::countNonZero(a | b);
+}
+
+cv::Mat truth(int width) {
+  cv::Mat gray;
+  cv::cvtColor(test::quadruped(width, cv::Scalar::all(255), cv::Scalar::all(0)), gray, cv::COLOR_BGR2GRAY);
+  return gray > 127;
+}
+
+} // namespace
+
+TEST(ForegroundMask, BlackOnWhiteAndWhiteOnBlackGiveTheSameSilhouette) {
+  const cv::Mat expected = truth(300);
+  const ForegroundMask dark = foreground_mask(opaque(test::quadruped(300, cv::Scalar::all(0), cv::Scalar::all(255))));
+  const ForegroundMask light = foreground_mask(opaque(test::quadruped(300, cv::Scalar::all(255), cv::Scalar::all(0))));
+  EXPECT_EQ(dark.source, ForegroundMask::Source::Colour);
+  EXPECT_GT(iou(dark.mask, expected), 0.999);
+  EXPECT_GT(iou(light.mask, expected), 0.999);
+}
+
+TEST(ForegroundMask, ColouredCharacterOnColouredBackground) {
+  const ForegroundMask m =
+      foreground_mask(opaque(test::quadruped(300, cv::Scalar(40, 90, 200), cv::Scalar(90, 200, 110))));
+  EXPECT_GT(iou(m.mask, truth(300)), 0.999);
+}
+
+TEST(ForegroundMask, SurvivesJpegNoise) {
+  test::TempDir tmp;
+  ASSERT_TRUE(cv::imwrite(tmp.file("q.jpg"), test::quadruped(400, cv::Scalar(30, 30, 30), cv::Scalar(245, 245, 245)),
+                          {cv::IMWRITE_JPEG_QUALITY, 60}));
+  const ForegroundMask m = foreground_mask(read_image(tmp.file("q.jpg")));
+  EXPECT_GT(iou(m.mask, truth(400)), 0.98);
+}
+
+TEST(ForegroundMask, UsesMeaningfulAlphaAndIgnoresOpaqueAlpha) {
+  cv::Mat bgra(100, 120, CV_8UC4, cv::Scalar(255, 255, 255, 0));
+  cv::circle(bgra, {60, 50}, 30, cv::Scalar(255, 255, 255, 255), cv::FILLED); // white on white: only alpha tells
+  Image im{bgra, true};
+  ForegroundMask m = foreground_mask(im);
+  EXPECT_EQ(m.source, ForegroundMask::Source::Alpha);
+  EXPECT_NEAR(m.area, M_PI * 30 * 30, 0.03 * M_PI * 30 * 30);
+
+  cv::Mat solid(100, 120, CV_8UC4, cv::Scalar(255, 255, 255, 255));
+  cv::circle(solid, {60, 50}, 30, cv::Scalar(0, 0, 0, 255), cv::FILLED);
+  m = foreground_mask(Image{solid, true});
+  EXPECT_EQ(m.source, ForegroundMask::Source::Colour);
+  EXPECT_NEAR(m.area, M_PI * 30 * 30, 0.03 * M_PI * 30 * 30);
+}
+
+TEST(ForegroundMask, KeepsLargestComponentFillsSmallHolesKeepsLargeOnes) {
+  cv::Mat img(200, 300, CV_8UC3, cv::Scalar::all(255));
+  cv::rectangle(img, cv::Rect(20, 20, 200, 150), cv::Scalar::all(0), cv::FILLED);
+  cv::circle(img, {60, 60}, 3, cv::Scalar::all(255), cv::FILLED);   // an eye: filled
+  cv::circle(img, {150, 100}, 30, cv::Scalar::all(255), cv::FILLED); // a real hole: kept
+  cv::circle(img, {270, 180}, 8, cv::Scalar::all(0), cv::FILLED);   // a speck: dropped
+  const ForegroundMask m = foreground_mask(opaque(img));
+  EXPECT_EQ(m.holes_filled, 1);
+  EXPECT_EQ(m.holes_kept, 1);
+  EXPECT_EQ(m.mask.at<uchar>(60, 60), 255);
+  EXPECT_EQ(m.mask.at<uchar>(100, 150), 0);
+  EXPECT_EQ(m.mask.at<uchar>(180, 270), 0);
+  EXPECT_FALSE(m.touches_border);
+}
+
+TEST(ForegroundMask, FlagsACharacterTouchingTheBorder) {
+  cv::Mat img(100, 100, CV_8UC3, cv::Scalar::all(255));
+  cv::rectangle(img, cv::Rect(30, 30, 40, 70), cv::Scalar::all(0), cv::FILLED); // stands on the bottom edge
+  EXPECT_TRUE(foreground_mask(opaque(img)).touches_border);
+}
+
+TEST(ForegroundMask, RefusesImagesWithNoForegroundOrNothingElse) {
+  const cv::Mat blank(80, 80, CV_8UC3, cv::Scalar(120, 130, 140));
+  EXPECT_THROW(foreground_mask(opaque(blank)), InputError);
+  cv::Mat transparent(80, 80, CV_8UC4, cv::Scalar(0, 0, 0, 0));
+  EXPECT_THROW(foreground_mask(Image{transparent, true}), InputError);
+  cv::Mat full(80, 80, CV_8UC4, cv::Scalar(0, 0, 0, 255));
+  full.at<cv::Vec4b>(0, 0)[3] = 0;
+  for (int i = 0; i < 10; ++i) full.at<cv::Vec4b>(0, i)[3] = 0;
+  EXPECT_THROW(foreground_mask(Image{full, true}), InputError);
+}

@@ -8,6 +8,8 @@ add_library(retarget2d_core
   src/mesh/mesh_from_image.cpp
   src/io/atomic_file.cpp
   src/io/mesh_io.cpp
+  src/io/image_io.cpp
+  src/render/mesh_overlay.cpp
 )
 add_library(retarget2d::core ALIAS retarget2d_core)
 target_include_directories(retarget2d_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

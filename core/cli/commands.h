@@ -6,7 +6,7 @@
 namespace retarget2d::cli {
 
 struct MeshArgs {
-  std::string image, output;
+  std::string image, output, overlay;
   int triangles = 500;
   double min_angle = 20.7;
   bool json = false;

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   mesh_cmd->add_option("--min-angle", mesh.min_angle, "smallest triangle angle, degrees (guaranteed up to 20.7)")
       ->default_val(mesh.min_angle)
       ->check(CLI::Range(1.0, 30.0));
+  mesh_cmd->add_option("--overlay", mesh.overlay, "PNG of the mesh over the image (bad triangles orange)");
   mesh_cmd->add_flag("--json", mesh.json, "print a one-object summary on stdout");
 
   try {

@@ -1,8 +1,10 @@
 #include "commands.h"
 
+#include "retarget2d/io/image_io.h"
 #include "retarget2d/io/mesh_io.h"
 #include "retarget2d/mesh/mesh_from_image.h"
 #include "retarget2d/mesh/mesh_quality.h"
+#include "retarget2d/render/mesh_overlay.h"
 
 #include <nlohmann/json.hpp>
 
@@ -20,6 +22,8 @@ int mesh_command(const MeshArgs& args) {
   if (result.foreground.touches_border)
     std::cerr << "warning: " << args.image << ": the character touches the image border; its outline follows the border there\n";
   write_mesh(result.mesh, args.output);
+  if (!args.overlay.empty())
+    write_image(mesh_overlay(read_image(args.image).bgra, result.mesh, args.min_angle), args.overlay);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if (args.json) {

@@ -43,6 +43,7 @@ Mesh read_mesh(const std::string& path) {
 
 void write_mesh(const Mesh& mesh, const std::string& path) {
   check_extension(path);
+  omlog().disable(); // OpenMesh logs every write ("[OBJWriter] : write file") on the program's output
   OpenMesh::IO::Options opt;
   if (mesh.has_vertex_texcoords2D()) opt += OpenMesh::IO::Options::VertexTexCoord;
   write_atomically(path, [&](const std::string& tmp) {

@@ -9,13 +9,17 @@ add_library(retarget2d_core
   src/io/atomic_file.cpp
   src/io/mesh_io.cpp
   src/io/image_io.cpp
+  src/io/text_file.cpp
+  src/io/skeleton_json.cpp
   src/render/mesh_overlay.cpp
+  src/skeleton/skeleton.cpp
+  src/synth/character.cpp
 )
 add_library(retarget2d::core ALIAS retarget2d_core)
 target_include_directories(retarget2d_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(retarget2d_core
   PUBLIC Eigen3::Eigen ${OpenCV_LIBS} OpenMeshCore
-  PRIVATE PkgConfig::GIF retarget2d_warnings)
+  PRIVATE PkgConfig::GIF nlohmann_json::nlohmann_json retarget2d_warnings)
 target_include_directories(retarget2d_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 # M_PI and friends; OpenMesh's own headers expect them too.
 target_compile_definitions(retarget2d_core PUBLIC _USE_MATH_DEFINES)
@@ -23,5 +27,5 @@ target_compile_definitions(retarget2d_core PUBLIC _USE_MATH_DEFINES)
 set_source_files_properties(src/mesh/triangulate_outline.cpp PROPERTIES COMPILE_OPTIONS "-Wno-unused-parameter")
 target_link_libraries(retarget2d_core PRIVATE CGAL::CGAL)
 
-add_executable(retarget2d cli/main.cpp cli/mesh_command.cpp)
+add_executable(retarget2d cli/main.cpp cli/mesh_command.cpp cli/draw_command.cpp)
 target_link_libraries(retarget2d PRIVATE retarget2d::core CLI11::CLI11 nlohmann_json::nlohmann_json retarget2d_warnings)

@@ -14,3 +14,14 @@ struct MeshArgs {
 int mesh_command(const MeshArgs& args);
 
 } // namespace retarget2d::cli
+
+namespace retarget2d::cli {
+
+struct DrawArgs {
+  std::string animal, output;
+  unsigned seed = 0;
+  int width = 1000;
+};
+int draw_command(const DrawArgs& args);
+
+} // namespace retarget2d::cli

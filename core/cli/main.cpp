@@ -26,6 +26,14 @@ int main(int argc, char** argv) {
   mesh_cmd->add_option("--overlay", mesh.overlay, "PNG of the mesh over the image (bad triangles orange)");
   mesh_cmd->add_flag("--json", mesh.json, "print a one-object summary on stdout");
 
+  cli::DrawArgs draw;
+  CLI::App* draw_cmd = app.add_subcommand("draw", "draw one of the project's cartoon animals with its ground truth");
+  draw_cmd->add_option("ANIMAL", draw.animal, "animal to draw")->required();
+  draw_cmd->add_option("-o,--output", draw.output, "folder for image.png, skeleton.json, landmarks.json")->required();
+  draw_cmd->add_option("--seed", draw.seed, "0: the canonical character; others vary proportions and pose")
+      ->default_val(draw.seed);
+  draw_cmd->add_option("--width", draw.width, "image width, pixels")->default_val(draw.width)->check(CLI::Range(64, 8192));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -39,6 +47,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*mesh_cmd) return cli::mesh_command(mesh);
+    if (*draw_cmd) return cli::draw_command(draw);
   } catch (const InputError& e) {
     std::cerr << "retarget2d: " << e.what() << "\n";
     return 2;

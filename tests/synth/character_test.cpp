@@ -1,0 +1,69 @@
+#include "retarget2d/error.h"
+#include "retarget2d/io/skeleton_json.h"
+#include "retarget2d/mesh/mesh_from_image.h"
+#include "retarget2d/mesh/mesh_quality.h"
+#include "retarget2d/synth/character.h"
+#include "support/test_support.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include <fstream>
+#include <sstream>
+
+using namespace retarget2d;
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+} // namespace
+
+TEST(Character, CommittedDataIsWhatTheGeneratorDraws) {
+  for (const std::string& animal : animal_names()) {
+    const std::string dir = std::string(RETARGET2D_SOURCE_DIR) + "/data/characters/" + animal;
+    const DrawnCharacter c = draw_character(animal_anatomy(animal, 0));
+    const cv::Mat committed = cv::imread(dir + "/image.png", cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(committed.size(), c.image.size()) << animal;
+    EXPECT_EQ(cv::norm(committed, c.image, cv::NORM_INF), 0) << animal;
+    EXPECT_EQ(slurp(dir + "/skeleton.json"), skeleton_to_json(c.skeleton) + "\n") << animal;
+    EXPECT_EQ(slurp(dir + "/landmarks.json"), landmarks_to_json(c) + "\n") << animal;
+  }
+}
+
+TEST(Character, EverySeedMeshesIntoOneComponentWithJointsInside) {
+  for (const std::string& animal : animal_names())
+    for (unsigned seed = 0; seed < 12; ++seed) {
+      const DrawnCharacter c = draw_character(animal_anatomy(animal, seed), 600);
+      Image im{c.image, true};
+      const ForegroundMask fg = foreground_mask(im);
+      const ImageMesh m = mesh_from_foreground(fg, c.image.cols, c.image.rows, {});
+      EXPECT_EQ(mesh_quality(m.mesh, 20.7).components, 1) << animal << " seed " << seed;
+      for (const auto& [name, p] : c.joints)
+        EXPECT_GT(fg.mask.at<uchar>(static_cast<int>(p.y()), static_cast<int>(p.x())), 0)
+            << animal << " seed " << seed << ": " << name << " outside the silhouette";
+      // Feet and head tip sit on the drawn outline: opaque just inside, within two pixels.
+      for (const Eigen::Vector2d& tip : {c.head_tip, c.front_hooves[0], c.hind_hooves[0]}) {
+        const Eigen::Vector2d inside = tip + 2.0 * (c.joints.at("hip") - tip).normalized();
+        EXPECT_GT(fg.mask.at<uchar>(static_cast<int>(inside.y()), static_cast<int>(inside.x())), 0) << animal;
+      }
+    }
+}
+
+TEST(Character, SeedsVaryTheProportions) {
+  const DrawnCharacter a = draw_character(animal_anatomy("horse", 1)), b = draw_character(animal_anatomy("horse", 2));
+  EXPECT_NE(a.image.size(), b.image.size());
+  const auto labels = [](const Skeleton& s) {
+    std::string out;
+    for (const auto& n : s.nodes) out += n.label;
+    return out;
+  };
+  EXPECT_EQ(labels(a.skeleton), labels(b.skeleton)); // same anatomy, same graph
+}
+
+TEST(Character, UnknownAnimalIsAnInputError) { EXPECT_THROW(animal_anatomy("unicorn"), InputError); }

@@ -32,7 +32,9 @@ int main(int argc, char** argv) {
   draw_cmd->add_option("-o,--output", draw.output, "folder for image.png, skeleton.json, landmarks.json")->required();
   draw_cmd->add_option("--seed", draw.seed, "0: the canonical character; others vary proportions and pose")
       ->default_val(draw.seed);
-  draw_cmd->add_option("--width", draw.width, "image width, pixels")->default_val(draw.width)->check(CLI::Range(64, 8192));
+  draw_cmd->add_option("--width", draw.width, "image width, pixels")
+      ->default_val(draw.width)
+      ->check(CLI::Range(64, 8192));
 
   try {
     app.parse(argc, argv);

@@ -20,7 +20,8 @@ int mesh_command(const MeshArgs& args) {
   options.min_angle = args.min_angle;
   const ImageMesh result = mesh_from_image(args.image, options);
   if (result.foreground.touches_border)
-    std::cerr << "warning: " << args.image << ": the character touches the image border; its outline follows the border there\n";
+    std::cerr << "warning: " << args.image
+              << ": the character touches the image border; its outline follows the border there\n";
   write_mesh(result.mesh, args.output);
   if (!args.overlay.empty())
     write_image(mesh_overlay(read_image(args.image).bgra, result.mesh, args.min_angle), args.overlay);

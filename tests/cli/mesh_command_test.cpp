@@ -13,16 +13,21 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string q(const std::string& s) { return "'" + s + "'"; }
+std::string q(const std::string& s) {
+  return "'" + s + "'";
+}
 
-int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+int count_lines(const std::string& s) {
+  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
 
 } // namespace
 
 TEST(CliMesh, WritesTheMeshAndAJsonSummary) {
   test::TempDir tmp;
   ASSERT_TRUE(cv::imwrite(tmp.file("q.png"), test::quadruped(500, cv::Scalar::all(0), cv::Scalar::all(255))));
-  const auto r = test::run_cli("mesh " + q(tmp.file("q.png")) + " -o " + q(tmp.file("q.obj")) + " --triangles 800 --json");
+  const auto r =
+      test::run_cli("mesh " + q(tmp.file("q.png")) + " -o " + q(tmp.file("q.obj")) + " --triangles 800 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(tmp.file("q.obj")));
   const auto j = nlohmann::json::parse(r.out);

@@ -69,9 +69,9 @@ TEST(ForegroundMask, UsesMeaningfulAlphaAndIgnoresOpaqueAlpha) {
 TEST(ForegroundMask, KeepsLargestComponentFillsSmallHolesKeepsLargeOnes) {
   cv::Mat img(200, 300, CV_8UC3, cv::Scalar::all(255));
   cv::rectangle(img, cv::Rect(20, 20, 200, 150), cv::Scalar::all(0), cv::FILLED);
-  cv::circle(img, {60, 60}, 3, cv::Scalar::all(255), cv::FILLED);   // an eye: filled
+  cv::circle(img, {60, 60}, 3, cv::Scalar::all(255), cv::FILLED);    // an eye: filled
   cv::circle(img, {150, 100}, 30, cv::Scalar::all(255), cv::FILLED); // a real hole: kept
-  cv::circle(img, {270, 180}, 8, cv::Scalar::all(0), cv::FILLED);   // a speck: dropped
+  cv::circle(img, {270, 180}, 8, cv::Scalar::all(0), cv::FILLED);    // a speck: dropped
   const ForegroundMask m = foreground_mask(opaque(img));
   EXPECT_EQ(m.holes_filled, 1);
   EXPECT_EQ(m.holes_kept, 1);

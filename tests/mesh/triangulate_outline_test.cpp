@@ -50,7 +50,9 @@ TEST(TriangulateOutline, QualityMeshOfARingKeepsTheHole) {
   EXPECT_NEAR(q.area, 100 * 60 - 40 * 20, 1e-6);
   // Every boundary vertex lies on the outline.
   for (const auto v : mesh.vertices()) {
-    if (mesh.is_boundary(v)) EXPECT_LT(distance_to_loops(ring(), V.row(v.idx())), 1e-9);
+    if (mesh.is_boundary(v)) {
+      EXPECT_LT(distance_to_loops(ring(), V.row(v.idx())), 1e-9);
+    }
   }
   // The size bound holds.
   for (const auto e : mesh.edges()) EXPECT_LE(mesh.calc_edge_length(e), 8 + 1e-9);

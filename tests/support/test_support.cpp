@@ -50,14 +50,15 @@ cv::Mat quadruped(int width, const cv::Scalar& fg, const cv::Scalar& bg) {
     cv::circle(img, b, std::max(1, static_cast<int>(thick * s / 2)), fg, cv::FILLED);
   };
   cv::ellipse(img, P(50, 35), cv::Size(static_cast<int>(28 * s), static_cast<int>(12 * s)), 0, 0, 360, fg, cv::FILLED);
-  limb(P(72, 30), P(82, 14), 9);                                                                // neck
-  cv::ellipse(img, P(86, 14), cv::Size(static_cast<int>(9 * s), static_cast<int>(5 * s)), 20, 0, 360, fg, cv::FILLED); // head
-  limb(P(80, 8), P(78, 3), 3);                                                                  // ear
-  limb(P(28, 40), P(24, 56), 6), limb(P(24, 56), P(27, 72), 4);                                 // hind legs
+  limb(P(72, 30), P(82, 14), 9); // neck
+  cv::ellipse(img, P(86, 14), cv::Size(static_cast<int>(9 * s), static_cast<int>(5 * s)), 20, 0, 360, fg,
+              cv::FILLED);                                      // head
+  limb(P(80, 8), P(78, 3), 3);                                  // ear
+  limb(P(28, 40), P(24, 56), 6), limb(P(24, 56), P(27, 72), 4); // hind legs
   limb(P(36, 42), P(38, 57), 6), limb(P(38, 57), P(36, 72), 4);
-  limb(P(64, 42), P(63, 57), 6), limb(P(63, 57), P(65, 72), 4);                                 // front legs
+  limb(P(64, 42), P(63, 57), 6), limb(P(63, 57), P(65, 72), 4); // front legs
   limb(P(72, 40), P(75, 56), 6), limb(P(75, 56), P(73, 72), 4);
-  limb(P(23, 30), P(10, 45), 3);                                                                // tail
+  limb(P(23, 30), P(10, 45), 3); // tail
   return img;
 }
 
@@ -87,7 +88,9 @@ void write_gif(const std::string& path, const cv::Mat& gray, int transparent) {
   GifFreeMapObject(map);
 }
 
-std::string cli_path() { return RETARGET2D_CLI; }
+std::string cli_path() {
+  return RETARGET2D_CLI;
+}
 
 RunResult run_cli(const std::string& args) {
   TempDir tmp;

@@ -10,9 +10,9 @@ namespace retarget2d::test {
 std::optional<std::string> shared_data();
 
 // In a test body: skips the test unless the shared data folder exists, else binds `var` to its path.
-#define RETARGET2D_SHARED_DATA_OR_SKIP(var)                                                                          \
-  const auto var##_found = ::retarget2d::test::shared_data();                                                        \
-  if (!var##_found) GTEST_SKIP() << "the shared data folder (../shared/data) is absent";                             \
+#define RETARGET2D_SHARED_DATA_OR_SKIP(var)                                                                            \
+  const auto var##_found = ::retarget2d::test::shared_data();                                                          \
+  if (!var##_found) GTEST_SKIP() << "the shared data folder (../shared/data) is absent";                               \
   const std::string var = *var##_found
 
 // A fresh temporary folder, removed when the object goes.

@@ -66,4 +66,6 @@ TEST(Character, SeedsVaryTheProportions) {
   EXPECT_EQ(labels(a.skeleton), labels(b.skeleton)); // same anatomy, same graph
 }
 
-TEST(Character, UnknownAnimalIsAnInputError) { EXPECT_THROW(animal_anatomy("unicorn"), InputError); }
+TEST(Character, UnknownAnimalIsAnInputError) {
+  EXPECT_THROW(animal_anatomy("unicorn"), InputError);
+}

@@ -79,8 +79,10 @@ void fill_small_holes(cv::Mat& mask, double max_area, int& filled, int& kept) {
   std::vector<uchar> fill(n, 0);
   for (int i = 1; i < n; ++i) {
     if (i == outside) continue;
-    if (stats.at<int>(i, cv::CC_STAT_AREA) < max_area) fill[i] = 1, ++filled;
-    else ++kept;
+    if (stats.at<int>(i, cv::CC_STAT_AREA) < max_area)
+      fill[i] = 1, ++filled;
+    else
+      ++kept;
   }
   for (int r = 0; r < mask.rows; ++r) {
     const int* l = labels.ptr<int>(r + 1) + 1;

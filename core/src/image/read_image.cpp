@@ -88,16 +88,25 @@ Image read_image(const std::string& path) {
   check_size(path, raw.cols, raw.rows);
 
   if (raw.depth() != CV_8U) {
-    const double scale = raw.depth() == CV_16U ? 1.0 / 257.0 : raw.depth() == CV_32F || raw.depth() == CV_64F ? 255.0 : 1.0;
+    const double scale = raw.depth() == CV_16U                            ? 1.0 / 257.0
+                         : raw.depth() == CV_32F || raw.depth() == CV_64F ? 255.0
+                                                                          : 1.0;
     raw.convertTo(raw, CV_8U, scale);
   }
   Image image;
   image.has_alpha = raw.channels() == 4;
   switch (raw.channels()) {
-  case 1: cv::cvtColor(raw, image.bgra, cv::COLOR_GRAY2BGRA); break;
-  case 3: cv::cvtColor(raw, image.bgra, cv::COLOR_BGR2BGRA); break;
-  case 4: image.bgra = raw; break;
-  default: throw InputError(path + ": unsupported image with " + std::to_string(raw.channels()) + " channels");
+  case 1:
+    cv::cvtColor(raw, image.bgra, cv::COLOR_GRAY2BGRA);
+    break;
+  case 3:
+    cv::cvtColor(raw, image.bgra, cv::COLOR_BGR2BGRA);
+    break;
+  case 4:
+    image.bgra = raw;
+    break;
+  default:
+    throw InputError(path + ": unsupported image with " + std::to_string(raw.channels()) + " channels");
   }
   return image;
 }

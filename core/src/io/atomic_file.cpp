@@ -16,8 +16,8 @@ void write_atomically(const std::string& path, const std::function<void(const st
   if (!fs::is_directory(dir, ec)) throw InputError(path + ": the folder " + dir.string() + " does not exist");
   if (fs::is_directory(target, ec)) throw InputError(path + ": is a directory");
   std::random_device rd;
-  const fs::path tmp = dir / ("." + target.stem().string() + ".tmp" + std::to_string(rd() % 1000000) +
-                              target.extension().string());
+  const fs::path tmp =
+      dir / ("." + target.stem().string() + ".tmp" + std::to_string(rd() % 1000000) + target.extension().string());
   try {
     write(tmp.string());
     fs::rename(tmp, target);

@@ -19,6 +19,8 @@ std::string skeleton_to_json(const Skeleton& skeleton) {
   return nlohmann::json{{"format", "retarget2d.skeleton/1"}, {"nodes", nodes}, {"bones", bones}}.dump(1);
 }
 
-void write_skeleton(const Skeleton& skeleton, const std::string& path) { write_text(skeleton_to_json(skeleton), path); }
+void write_skeleton(const Skeleton& skeleton, const std::string& path) {
+  write_text(skeleton_to_json(skeleton), path);
+}
 
 } // namespace retarget2d

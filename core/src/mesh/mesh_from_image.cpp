@@ -71,7 +71,8 @@ ImageMesh mesh_from_foreground(const ForegroundMask& foreground, int width, int 
   base.min_angle = options.min_angle;
   double start = edge_for(options.triangles);
   if (options.triangles > kCalibrationCount) {
-    const Run cal = refine_to_count(out.outline, kCalibrationCount, edge_for(kCalibrationCount), base, out.triangulations);
+    const Run cal =
+        refine_to_count(out.outline, kCalibrationCount, edge_for(kCalibrationCount), base, out.triangulations);
     start = cal.max_edge * std::sqrt(static_cast<double>(cal.F.rows()) / options.triangles);
   }
   Run run = refine_to_count(out.outline, options.triangles, start, base, out.triangulations);

@@ -17,7 +17,9 @@ namespace {
 // The smallest simplification tolerance tried before the mask itself is opened, in pixels.
 constexpr double kMinTolerance = 0.35;
 
-double cross(const Eigen::RowVector2d& a, const Eigen::RowVector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+double cross(const Eigen::RowVector2d& a, const Eigen::RowVector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 int orient(const Eigen::RowVector2d& a, const Eigen::RowVector2d& b, const Eigen::RowVector2d& c) {
   const double o = cross(b - a, c - a);
@@ -66,8 +68,12 @@ std::vector<std::vector<cv::Point2f>> marching_squares(const cv::Mat& mask) {
       if (code == 0 || code == 15) continue;
       const int T = h(r, c), B = h(r + 1, c), L = v(r, c), R = v(r, c + 1);
       switch (code) {
-      case 0b1010: link(L, T), link(R, B); break; // a and e joined across the cell: cut off b and d
-      case 0b0101: link(T, R), link(B, L); break; // b and d joined: cut off a and e
+      case 0b1010:
+        link(L, T), link(R, B);
+        break; // a and e joined across the cell: cut off b and d
+      case 0b0101:
+        link(T, R), link(B, L);
+        break; // b and d joined: cut off a and e
       default: {
         int ends[2], n = 0;
         if (a != b) ends[n++] = T;

@@ -74,9 +74,8 @@ void triangulate_outline(const Outline& outline, const TriangulateOptions& optio
   } else {
     while (mesher.step_by_step_refine_mesh())
       if (cdt.number_of_vertices() > options.max_vertices)
-        throw InputError("refinement to " + std::to_string(options.min_angle) +
-                         " degrees does not converge within " + std::to_string(options.max_vertices) +
-                         " vertices; ask for a smaller minimum angle");
+        throw InputError("refinement to " + std::to_string(options.min_angle) + " degrees does not converge within " +
+                         std::to_string(options.max_vertices) + " vertices; ask for a smaller minimum angle");
   }
 
   int n = 0;

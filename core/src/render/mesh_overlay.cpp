@@ -16,9 +16,9 @@ cv::Mat flatten(const cv::Mat& bgra) {
     for (int c = 0; c < bgra.cols; ++c) {
       const cv::Vec4b p = bgra.at<cv::Vec4b>(r, c);
       const double a = p[3] / 255.0, bg = ((r / cell + c / cell) % 2) ? 235 : 250;
-      out.at<cv::Vec3b>(r, c) = cv::Vec3b(static_cast<uchar>(a * p[0] + (1 - a) * bg),
-                                           static_cast<uchar>(a * p[1] + (1 - a) * bg),
-                                           static_cast<uchar>(a * p[2] + (1 - a) * bg));
+      out.at<cv::Vec3b>(r, c) =
+          cv::Vec3b(static_cast<uchar>(a * p[0] + (1 - a) * bg), static_cast<uchar>(a * p[1] + (1 - a) * bg),
+                    static_cast<uchar>(a * p[2] + (1 - a) * bg));
     }
   return out;
 }
@@ -52,7 +52,8 @@ cv::Mat mesh_overlay(const cv::Mat& image, const Mesh& mesh, double min_angle, i
     const auto h = mesh.halfedge_handle(e, 0);
     const bool boundary = mesh.is_boundary(e);
     cv::line(pic, at(mesh.from_vertex_handle(h)), at(mesh.to_vertex_handle(h)),
-             boundary ? cv::Scalar(40, 40, 220) : cv::Scalar(200, 90, 30), boundary ? thick : thin, cv::LINE_AA, kShift);
+             boundary ? cv::Scalar(40, 40, 220) : cv::Scalar(200, 90, 30), boundary ? thick : thin, cv::LINE_AA,
+             kShift);
   }
   return pic;
 }

@@ -21,7 +21,9 @@ constexpr double kOutline = 0.018;
 
 // Uniform in [lo, hi) from mt19937 bits alone, so the same seed draws the same character with any
 // standard library (std::uniform_real_distribution is implementation-defined).
-double uniform(std::mt19937& rng, double lo, double hi) { return lo + (hi - lo) * (rng() >> 8) * (1.0 / (1 << 24)); }
+double uniform(std::mt19937& rng, double lo, double hi) {
+  return lo + (hi - lo) * (rng() >> 8) * (1.0 / (1 << 24));
+}
 
 // One leg: upper, middle and lower segments plus a hoof, hanging from `root`.
 void add_leg(Anatomy& a, const std::string& root, const std::string& id, const std::array<std::string, 3>& joints,
@@ -51,8 +53,8 @@ Anatomy horse(std::mt19937* rng) {
   a.segments.push_back({"tail_root", "hip", 0.16, 200, body_r * 0.85, 0.055, Layer::Body, Tone::Coat});
   a.segments.push_back({"tail_mid", "tail_root", 0.3 * tail, 115, 0.06, 0.055, Layer::Body, Tone::Mane});
   a.segments.push_back({"tail_tip", "tail_mid", 0.3 * tail, 100, 0.055, 0.035, Layer::Body, Tone::Mane});
-  a.segments.push_back({"poll", "withers", 0.62 * neck, -58, body_r * 0.8, 0.11 * std::sqrt(thick), Layer::Body,
-                        Tone::Coat});
+  a.segments.push_back(
+      {"poll", "withers", 0.62 * neck, -58, body_r * 0.8, 0.11 * std::sqrt(thick), Layer::Body, Tone::Coat});
   a.segments.push_back({"nose", "poll", 0.5 * head, 48, 0.12 * head, 0.085 * head, Layer::Body, Tone::Coat});
   a.segments.push_back({"ear_tip", "poll", 0.15 * head, -105, 0.045 * head, 0.012, Layer::Body, Tone::Shade});
   const double legr = std::sqrt(thick);
@@ -84,7 +86,8 @@ std::map<std::string, Eigen::Vector2d> forward_kinematics(const Anatomy& a) {
 void capsule(cv::Mat& img, const cv::Point2d& a, const cv::Point2d& b, double ra, double rb, const cv::Scalar& c) {
   constexpr int kShift = 3;
   auto P = [](const cv::Point2d& q) {
-    return cv::Point(static_cast<int>(std::lround(q.x * (1 << kShift))), static_cast<int>(std::lround(q.y * (1 << kShift))));
+    return cv::Point(static_cast<int>(std::lround(q.x * (1 << kShift))),
+                     static_cast<int>(std::lround(q.y * (1 << kShift))));
   };
   cv::circle(img, P(a), static_cast<int>(std::lround(ra * (1 << kShift))), c, cv::FILLED, cv::LINE_8, kShift);
   cv::circle(img, P(b), static_cast<int>(std::lround(rb * (1 << kShift))), c, cv::FILLED, cv::LINE_8, kShift);
@@ -101,7 +104,9 @@ void capsule(cv::Mat& img, const cv::Point2d& a, const cv::Point2d& b, double ra
 
 } // namespace
 
-std::vector<std::string> animal_names() { return {"horse"}; }
+std::vector<std::string> animal_names() {
+  return {"horse"};
+}
 
 Anatomy animal_anatomy(const std::string& animal, unsigned seed) {
   std::mt19937 rng(seed);
@@ -126,7 +131,9 @@ DrawnCharacter draw_character(const Anatomy& a, int width) {
 
   const int S = kSupersample;
   cv::Mat colour(height * S, width * S, CV_8UC3, a.dark), alpha(height * S, width * S, CV_8U, cv::Scalar(0));
-  auto tone = [&](Tone t) { return t == Tone::Coat ? a.coat : t == Tone::Shade ? a.shade : t == Tone::Dark ? a.dark : a.mane; };
+  auto tone = [&](Tone t) {
+    return t == Tone::Coat ? a.coat : t == Tone::Shade ? a.shade : t == Tone::Dark ? a.dark : a.mane;
+  };
   for (const Layer layer : {Layer::Far, Layer::Body, Layer::Near}) {
     for (int pass = 0; pass < 2; ++pass)
       for (const auto& s : a.segments) {
@@ -139,14 +146,15 @@ DrawnCharacter draw_character(const Anatomy& a, int width) {
           const Eigen::Vector2d top = q + (p - q).normalized() * 0.07 * scale * S;
           capsule(colour, {top.x(), top.y()}, {q.x(), q.y()}, s.r1 * scale * S, s.r1 * 1.1 * scale * S, a.dark);
         }
-        if (pass == 0) capsule(alpha, {p.x(), p.y()}, {q.x(), q.y()}, s.r0 * scale * S + grow, s.r1 * scale * S + grow, 255);
+        if (pass == 0)
+          capsule(alpha, {p.x(), p.y()}, {q.x(), q.y()}, s.r0 * scale * S + grow, s.r1 * scale * S + grow, 255);
       }
   }
   // An eye, and light from above: a soft vertical gradient over the whole character.
   const Eigen::Vector2d poll = px(body.at("poll")), nose = px(body.at("nose"));
   const Eigen::Vector2d eye = (poll + 0.3 * (nose - poll)) * S;
-  cv::circle(colour, cv::Point(static_cast<int>(eye.x()), static_cast<int>(eye.y())), static_cast<int>(0.022 * scale * S),
-             cv::Scalar(20, 20, 20), cv::FILLED, cv::LINE_AA);
+  cv::circle(colour, cv::Point(static_cast<int>(eye.x()), static_cast<int>(eye.y())),
+             static_cast<int>(0.022 * scale * S), cv::Scalar(20, 20, 20), cv::FILLED, cv::LINE_AA);
   for (int r = 0; r < colour.rows; ++r) {
     const double f = 1.12 - 0.3 * r / colour.rows;
     cv::Mat row = colour.row(r);

@@ -11,12 +11,12 @@ struct MaskOptions {
 
 struct ForegroundMask {
   enum class Source { Alpha, Colour };
-  cv::Mat mask;              // height by width CV_8U, 255 on the character: its largest component, small holes filled
+  cv::Mat mask; // height by width CV_8U, 255 on the character: its largest component, small holes filled
   Source source = Source::Alpha;
-  int holes_filled = 0;      // holes under MaskOptions::fill_hole_fraction that were filled
-  int holes_kept = 0;        // holes kept as real holes of the character
+  int holes_filled = 0; // holes under MaskOptions::fill_hole_fraction that were filled
+  int holes_kept = 0;   // holes kept as real holes of the character
   bool touches_border = false;
-  double area = 0;           // foreground pixels (each pixel has area 1)
+  double area = 0; // foreground pixels (each pixel has area 1)
 };
 
 // The character's silhouette. The alpha channel decides where it is meaningful (some pixels transparent);

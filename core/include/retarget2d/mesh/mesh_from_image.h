@@ -25,11 +25,11 @@ struct ImageMesh {
   Mesh mesh; // triangles counter-clockwise in (x, y), texture coordinates from the image
   ForegroundMask foreground;
   Outline outline;
-  int width = 0, height = 0;  // of the image, pixels
-  double size = 0;            // longer side of the foreground's bounding box, pixels
-  double tolerance = 0;       // outline tolerance used, pixels
-  double max_edge = 0;        // edge-length bound that met the triangle count, pixels
-  int triangulations = 0;     // refinement runs it took to meet the count
+  int width = 0, height = 0; // of the image, pixels
+  double size = 0;           // longer side of the foreground's bounding box, pixels
+  double tolerance = 0;      // outline tolerance used, pixels
+  double max_edge = 0;       // edge-length bound that met the triangle count, pixels
+  int triangulations = 0;    // refinement runs it took to meet the count
 };
 
 // Foreground -> outline -> quality triangle mesh with close to `options.triangles` triangles: the edge

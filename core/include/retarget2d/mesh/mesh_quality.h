@@ -6,14 +6,14 @@ namespace retarget2d {
 struct MeshQuality {
   int vertices = 0;
   int triangles = 0;
-  double smallest_angle = 0;  // degrees, over all triangles
-  int below_min_angle = 0;    // triangles whose smallest angle is under the requested minimum
-  int components = 0;         // edge-connected components of faces
+  double smallest_angle = 0; // degrees, over all triangles
+  int below_min_angle = 0;   // triangles whose smallest angle is under the requested minimum
+  int components = 0;        // edge-connected components of faces
   int boundary_loops = 0;
-  int holes = 0;              // boundary loops beyond one outer loop per component
-  bool manifold = true;       // every vertex has one fan of faces
-  double area = 0;            // pixels^2
-  int inverted = 0;           // triangles with non-positive signed area (clockwise in x, y)
+  int holes = 0;        // boundary loops beyond one outer loop per component
+  bool manifold = true; // every vertex has one fan of faces
+  double area = 0;      // pixels^2
+  int inverted = 0;     // triangles with non-positive signed area (clockwise in x, y)
 };
 
 // Measures `mesh` (z ignored). `min_angle` in degrees decides `below_min_angle`; a small slack (1e-6

@@ -11,7 +11,7 @@ namespace retarget2d {
 constexpr double kGuaranteedMinAngle = 20.7;
 
 struct TriangulateOptions {
-  double max_edge = 0;          // upper bound on triangle edge length, pixels; 0 for none
+  double max_edge = 0;                    // upper bound on triangle edge length, pixels; 0 for none
   double min_angle = kGuaranteedMinAngle; // degrees
   // Above kGuaranteedMinAngle refinement may not terminate: it stops with an InputError past this many
   // vertices instead of hanging. 0 leaves it unbounded (only allowed up to the guaranteed angle).

@@ -2,8 +2,8 @@
 #include "retarget2d/skeleton/skeleton.h"
 
 #include <Eigen/Core>
-#include <opencv2/core.hpp>
 #include <map>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
@@ -26,7 +26,7 @@ struct Anatomy {
     Tone tone = Tone::Coat;
   };
   std::string animal;
-  std::vector<Segment> segments; // parents before children
+  std::vector<Segment> segments;      // parents before children
   cv::Scalar coat, shade, dark, mane; // BGR colours of the tones
 };
 
@@ -39,8 +39,8 @@ std::vector<std::string> animal_names();
 Anatomy animal_anatomy(const std::string& animal, unsigned seed = 0);
 
 struct DrawnCharacter {
-  cv::Mat image;     // BGRA, transparent background, anti-aliased
-  Skeleton skeleton; // the generator's own joints and bones, labelled A/C/E
+  cv::Mat image;                                 // BGRA, transparent background, anti-aliased
+  Skeleton skeleton;                             // the generator's own joints and bones, labelled A/C/E
   std::map<std::string, Eigen::Vector2d> joints; // every named joint, pixels
   // Semantic points in the shared landmark format: head_tip, tail_tip, front_hooves, hind_hooves, extras.
   Eigen::Vector2d head_tip, tail_tip;

@@ -1,5 +1,6 @@
 #include "commands.h"
 
+#include "retarget2d/io/atomic_file.h"
 #include "retarget2d/io/image_io.h"
 #include "retarget2d/io/mesh_io.h"
 #include "retarget2d/mesh/mesh_from_image.h"
@@ -15,16 +16,19 @@ namespace retarget2d::cli {
 
 int mesh_command(const MeshArgs& args) {
   const auto start = std::chrono::steady_clock::now();
+  check_writable(args.output);
+  if (!args.overlay.empty()) check_writable(args.overlay);
   MeshOptions options;
   options.triangles = args.triangles;
   options.min_angle = args.min_angle;
-  const ImageMesh result = mesh_from_image(args.image, options);
+  const Image image = read_image(args.image);
+  const ImageMesh result = mesh_from_image(image, args.image, options);
   if (result.foreground.touches_border)
     std::cerr << "warning: " << args.image
               << ": the character touches the image border; its outline follows the border there\n";
   write_mesh(result.mesh, args.output);
   if (!args.overlay.empty())
-    write_image(mesh_overlay(read_image(args.image).bgra, result.mesh, args.min_angle), args.overlay);
+    write_image(mesh_overlay(image.bgra, result.mesh, args.min_angle), args.overlay);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if (args.json) {

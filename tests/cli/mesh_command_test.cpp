@@ -70,6 +70,11 @@ TEST(CliMesh, UnwritableOutputIsExitTwo) {
   const auto r = test::run_cli("mesh " + q(tmp.file("q.png")) + " -o " + q(tmp.file("no/such/dir/q.obj")));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
+  // A bad overlay path stops the command before the mesh is written.
+  const auto o = test::run_cli("mesh " + q(tmp.file("q.png")) + " -o " + q(tmp.file("q.obj")) + " --overlay " +
+                               q(tmp.file("no/dir/o.png")));
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_FALSE(fs::exists(tmp.file("q.obj")));
 }
 
 TEST(CliMesh, WarnsWhenTheCharacterTouchesTheBorderButMeshesIt) {

@@ -82,13 +82,16 @@ ImageMesh mesh_from_foreground(const ForegroundMask& foreground, int width, int 
   return out;
 }
 
-ImageMesh mesh_from_image(const std::string& path, const MeshOptions& options) {
-  const Image image = read_image(path);
+ImageMesh mesh_from_image(const Image& image, const std::string& name, const MeshOptions& options) {
   try {
     return mesh_from_foreground(foreground_mask(image, options.mask), image.bgra.cols, image.bgra.rows, options);
   } catch (const InputError& e) {
-    rethrow_with_file(path, e);
+    rethrow_with_file(name, e);
   }
+}
+
+ImageMesh mesh_from_image(const std::string& path, const MeshOptions& options) {
+  return mesh_from_image(read_image(path), path, options);
 }
 
 } // namespace retarget2d

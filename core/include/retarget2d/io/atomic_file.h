@@ -10,4 +10,8 @@ namespace retarget2d {
 // Throws InputError when the folder cannot be written.
 void write_atomically(const std::string& path, const std::function<void(const std::string& tmp)>& write);
 
+// Throws InputError unless `path` could be written: its folder exists and it is not itself a folder.
+// Commands writing several files check them all first, so one bad path leaves none of them behind.
+void check_writable(const std::string& path);
+
 } // namespace retarget2d

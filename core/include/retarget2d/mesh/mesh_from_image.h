@@ -36,7 +36,10 @@ struct ImageMesh {
 // bound is found by a secant search on the measured count (counts over 20k are first calibrated at 20k).
 ImageMesh mesh_from_foreground(const ForegroundMask& foreground, int width, int height, const MeshOptions& options);
 
-// read_image, foreground_mask and mesh_from_foreground; InputErrors name `path`.
+// foreground_mask and mesh_from_foreground of an image already read; InputErrors name `name`.
+ImageMesh mesh_from_image(const Image& image, const std::string& name, const MeshOptions& options = {});
+
+// read_image, then the above; InputErrors name `path`.
 ImageMesh mesh_from_image(const std::string& path, const MeshOptions& options = {});
 
 } // namespace retarget2d

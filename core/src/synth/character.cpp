@@ -102,6 +102,18 @@ void capsule(cv::Mat& img, const cv::Point2d& a, const cv::Point2d& b, double ra
   cv::fillConvexPoly(img, quad, c, cv::LINE_8, kShift);
 }
 
+// Lengthens each leg's last segment so every hoof stands on one ground line: the lowest hoof's.
+void stand_on_ground(Anatomy& a) {
+  const auto p = forward_kinematics(a);
+  double ground = -INFINITY;
+  for (const auto& s : a.segments)
+    if (s.name.rfind("hoof_", 0) == 0) ground = std::max(ground, p.at(s.name).y() + s.r1);
+  for (auto& s : a.segments) {
+    const double down = std::sin(s.angle * M_PI / 180);
+    if (s.name.rfind("hoof_", 0) == 0 && down > 0.5) s.length += (ground - p.at(s.name).y() - s.r1) / down;
+  }
+}
+
 } // namespace
 
 std::vector<std::string> animal_names() {
@@ -110,7 +122,11 @@ std::vector<std::string> animal_names() {
 
 Anatomy animal_anatomy(const std::string& animal, unsigned seed) {
   std::mt19937 rng(seed);
-  if (animal == "horse") return horse(seed ? &rng : nullptr);
+  if (animal == "horse") {
+    Anatomy a = horse(seed ? &rng : nullptr);
+    stand_on_ground(a);
+    return a;
+  }
   throw InputError("unknown animal '" + animal + "' (the generator draws: horse)");
 }
 

@@ -13,10 +13,6 @@ struct MeshArgs {
 };
 int mesh_command(const MeshArgs& args);
 
-} // namespace retarget2d::cli
-
-namespace retarget2d::cli {
-
 struct DrawArgs {
   std::string animal, output;
   unsigned seed = 0;

@@ -20,17 +20,14 @@ constexpr double kMaxForegroundFraction = 0.995;
 // Fewer foreground pixels than this cannot carry a mesh of quality triangles.
 constexpr double kMinForegroundPixels = 64;
 
+// The opaque pixels (alpha over half), or an empty Mat when too few pixels are transparent for the alpha
+// channel to say where the character is.
 cv::Mat alpha_mask(const cv::Mat& bgra) {
   cv::Mat alpha, mask;
   cv::extractChannel(bgra, alpha, 3);
   cv::threshold(alpha, mask, 127, 255, cv::THRESH_BINARY);
-  return mask;
-}
-
-double transparent_fraction(const cv::Mat& bgra) {
-  cv::Mat alpha;
-  cv::extractChannel(bgra, alpha, 3);
-  return static_cast<double>(cv::countNonZero(alpha < 128)) / static_cast<double>(alpha.total());
+  const double transparent = static_cast<double>(mask.total() - cv::countNonZero(mask)) / mask.total();
+  return transparent >= kMeaningfulAlphaFraction ? mask : cv::Mat();
 }
 
 // Per-channel median of the one-pixel frame of the image.
@@ -112,9 +109,10 @@ cv::Mat largest_component(const cv::Mat& mask) {
 
 ForegroundMask foreground_mask(const Image& image, const MaskOptions& options) {
   ForegroundMask out;
-  const bool use_alpha = image.has_alpha && transparent_fraction(image.bgra) >= kMeaningfulAlphaFraction;
+  cv::Mat raw = image.has_alpha ? alpha_mask(image.bgra) : cv::Mat();
+  const bool use_alpha = !raw.empty();
+  if (!use_alpha) raw = colour_mask(image.bgra);
   out.source = use_alpha ? ForegroundMask::Source::Alpha : ForegroundMask::Source::Colour;
-  cv::Mat raw = use_alpha ? alpha_mask(image.bgra) : colour_mask(image.bgra);
 
   const double raw_count = cv::countNonZero(raw);
   if (raw_count < kMinForegroundPixels)

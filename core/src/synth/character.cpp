@@ -72,6 +72,10 @@ Anatomy horse(std::mt19937* rng) {
   return a;
 }
 
+bool is_hoof(const std::string& joint) {
+  return joint.rfind("hoof_", 0) == 0;
+}
+
 // Positions of every joint, body lengths, with the hip at the origin.
 std::map<std::string, Eigen::Vector2d> forward_kinematics(const Anatomy& a) {
   std::map<std::string, Eigen::Vector2d> p{{"hip", Eigen::Vector2d::Zero()}};
@@ -107,10 +111,10 @@ void stand_on_ground(Anatomy& a) {
   const auto p = forward_kinematics(a);
   double ground = -INFINITY;
   for (const auto& s : a.segments)
-    if (s.name.rfind("hoof_", 0) == 0) ground = std::max(ground, p.at(s.name).y() + s.r1);
+    if (is_hoof(s.name)) ground = std::max(ground, p.at(s.name).y() + s.r1);
   for (auto& s : a.segments) {
     const double down = std::sin(s.angle * M_PI / 180);
-    if (s.name.rfind("hoof_", 0) == 0 && down > 0.5) s.length += (ground - p.at(s.name).y() - s.r1) / down;
+    if (is_hoof(s.name) && down > 0.5) s.length += (ground - p.at(s.name).y() - s.r1) / down;
   }
 }
 
@@ -158,7 +162,7 @@ DrawnCharacter draw_character(const Anatomy& a, int width) {
         const double grow = pass == 0 ? kOutline * scale * S : 0;
         capsule(colour, {p.x(), p.y()}, {q.x(), q.y()}, s.r0 * scale * S + grow, s.r1 * scale * S + grow,
                 pass == 0 ? a.dark : tone(s.tone));
-        if (pass == 1 && s.name.rfind("hoof_", 0) == 0) { // the hoof itself: the last stretch of the leg, dark
+        if (pass == 1 && is_hoof(s.name)) { // the hoof itself: the last stretch of the leg, dark
           const Eigen::Vector2d top = q + (p - q).normalized() * 0.07 * scale * S;
           capsule(colour, {top.x(), top.y()}, {q.x(), q.y()}, s.r1 * scale * S, s.r1 * 1.1 * scale * S, a.dark);
         }
@@ -207,7 +211,7 @@ DrawnCharacter draw_character(const Anatomy& a, int width) {
     for (const auto& s : a.segments)
       if (s.name == name) {
         const double t = s.angle * M_PI / 180;
-        const bool hoof = name.rfind("hoof_", 0) == 0;
+        const bool hoof = is_hoof(name);
         const Eigen::Vector2d dir = hoof ? Eigen::Vector2d(0, 1) : Eigen::Vector2d(std::cos(t), std::sin(t));
         return px(body.at(name) + (s.r1 + kOutline) * dir);
       }

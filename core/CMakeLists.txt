@@ -6,14 +6,24 @@ add_library(retarget2d_core
   src/mesh/mesh.cpp
   src/mesh/mesh_quality.cpp
   src/mesh/mesh_from_image.cpp
+  src/mesh/cotan_laplacian.cpp
   src/io/atomic_file.cpp
   src/io/mesh_io.cpp
   src/io/image_io.cpp
   src/io/text_file.cpp
   src/io/skeleton_json.cpp
+  src/io/sequence_io.cpp
   src/render/mesh_overlay.cpp
+  src/render/render_textured.cpp
   src/skeleton/skeleton.cpp
+  src/synth/anatomy.cpp
+  src/synth/animals.cpp
+  src/synth/gait.cpp
   src/synth/character.cpp
+  src/synth/skinning.cpp
+  src/synth/motion.cpp
+  src/synth/sheets.cpp
+  src/render/contact_sheet.cpp
 )
 add_library(retarget2d::core ALIAS retarget2d_core)
 target_include_directories(retarget2d_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,4 +1,6 @@
 #pragma once
+#include "retarget2d/synth/motion.h"
+
 #include <string>
 
 // One function per sub-command: the argument parser (main.cpp) fills the options and calls it. Each
@@ -19,5 +21,17 @@ struct DrawArgs {
   int width = 1000;
 };
 int draw_command(const DrawArgs& args);
+
+struct CastArgs {
+  std::string output;
+  unsigned seeds = 1;
+};
+int cast_command(const CastArgs& args);
+
+struct MotionArgs {
+  std::string animal, gait, output, sheet;
+  MotionOptions options;
+};
+int motion_command(const MotionArgs& args);
 
 } // namespace retarget2d::cli

@@ -36,6 +36,30 @@ int main(int argc, char** argv) {
       ->default_val(draw.width)
       ->check(CLI::Range(64, 8192));
 
+  cli::CastArgs cast;
+  CLI::App* cast_cmd = app.add_subcommand("cast", "contact sheet of every animal the generator draws");
+  cast_cmd->add_option("-o,--output", cast.output, "PNG to write")->required();
+  cast_cmd->add_option("--seeds", cast.seeds, "characters per animal: seed 0 (canonical) and the next ones")
+      ->default_val(cast.seeds)
+      ->check(CLI::Range(1, 64));
+
+  cli::MotionArgs motion;
+  CLI::App* motion_cmd =
+      app.add_subcommand("motion", "animate one of the project's animals: a SEQUENCE with ground-truth joints");
+  motion_cmd->add_option("ANIMAL", motion.animal, "animal to animate")->required();
+  motion_cmd->add_option("GAIT", motion.gait, "walk or gallop")->required();
+  motion_cmd->add_option("-o,--output", motion.output, "folder for base.obj, frame_*.obj, image.png, joints.json")
+      ->required();
+  motion_cmd->add_option("--recipe", motion.options.recipe, "how the mesh follows the skeleton: smooth or stretch")
+      ->default_val(motion.options.recipe);
+  motion_cmd->add_option("--frames", motion.options.frames, "frames over one cycle")
+      ->default_val(motion.options.frames)
+      ->check(CLI::Range(2, 1000));
+  motion_cmd->add_option("--triangles", motion.options.triangles, "triangles asked of the mesh stage")
+      ->default_val(motion.options.triangles)
+      ->check(CLI::Range(kMinTriangles, 100000));
+  motion_cmd->add_option("--sheet", motion.sheet, "PNG strip of 8 frames over the cycle");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -50,6 +74,8 @@ int main(int argc, char** argv) {
   try {
     if (*mesh_cmd) return cli::mesh_command(mesh);
     if (*draw_cmd) return cli::draw_command(draw);
+    if (*cast_cmd) return cli::cast_command(cast);
+    if (*motion_cmd) return cli::motion_command(motion);
   } catch (const InputError& e) {
     std::cerr << "retarget2d: " << e.what() << "\n";
     return 2;

@@ -2,6 +2,7 @@
 #include "retarget2d/io/skeleton_json.h"
 #include "retarget2d/mesh/mesh_from_image.h"
 #include "retarget2d/mesh/mesh_quality.h"
+#include "retarget2d/synth/animals.h"
 #include "retarget2d/synth/character.h"
 #include "support/test_support.h"
 
@@ -47,10 +48,15 @@ TEST(Character, EverySeedMeshesIntoOneComponentWithJointsInside) {
       for (const auto& [name, p] : c.joints)
         EXPECT_GT(fg.mask.at<uchar>(static_cast<int>(p.y()), static_cast<int>(p.x())), 0)
             << animal << " seed " << seed << ": " << name << " outside the silhouette";
-      // Feet and head tip sit on the drawn outline: opaque just inside, within two pixels.
-      for (const Eigen::Vector2d& tip : {c.head_tip, c.front_hooves[0], c.hind_hooves[0]}) {
-        const Eigen::Vector2d inside = tip + 2.0 * (c.joints.at("hip") - tip).normalized();
-        EXPECT_GT(fg.mask.at<uchar>(static_cast<int>(inside.y()), static_cast<int>(inside.x())), 0) << animal;
+      // Every tip sits on the drawn outline: opaque two pixels in from it, towards its joint.
+      std::vector<std::pair<Eigen::Vector2d, std::string>> tips{
+          {c.head_tip, "nose"},          {c.tail_tip, "tail_tip"},         {c.front_hooves[0], "foot_front_near"},
+          {c.front_hooves[1], "foot_front_far"}, {c.hind_hooves[0], "foot_hind_near"}, {c.hind_hooves[1], "foot_hind_far"}};
+      for (const auto& [name, p] : c.extras) tips.emplace_back(p, name);
+      for (const auto& [tip, joint] : tips) {
+        const Eigen::Vector2d inside = tip + 2.0 * (c.joints.at(joint) - tip).normalized();
+        EXPECT_GT(fg.mask.at<uchar>(static_cast<int>(inside.y()), static_cast<int>(inside.x())), 0)
+            << animal << " seed " << seed << ": tip of " << joint;
       }
     }
 }

@@ -1,5 +1,6 @@
 #pragma once
 #include "retarget2d/skeleton/skeleton.h"
+#include "retarget2d/synth/anatomy.h"
 
 #include <Eigen/Core>
 #include <map>
@@ -9,42 +10,24 @@
 
 namespace retarget2d {
 
-// A side-view cartoon quadruped drawn from a small parametric anatomy: the project's own characters,
-// with exact ground truth, for the demo, for tests and for teaching.
-//
-// The anatomy is a tree of segments hanging from the hip, each a tapered capsule; lengths are in body
-// lengths (hip to withers = 1), angles in degrees in image axes (0 = facing direction, 90 = down).
-struct Anatomy {
-  enum class Layer { Far, Body, Near }; // drawing order: far legs, then body, then near legs
-  enum class Tone { Coat, Shade, Dark, Mane };
-  struct Segment {
-    std::string name;   // the joint this segment ends at ("knee_front_near")
-    std::string parent; // the joint it starts from; "hip" is the root
-    double length = 0, angle = 0;
-    double r0 = 0, r1 = 0; // radius at the start and at the end
-    Layer layer = Layer::Body;
-    Tone tone = Tone::Coat;
-  };
-  std::string animal;
-  std::vector<Segment> segments;      // parents before children
-  cv::Scalar coat, shade, dark, mane; // BGR colours of the tones
-};
-
-// The animals the generator draws.
-std::vector<std::string> animal_names();
-
-// The anatomy of `animal`; seed 0 is the canonical character, other seeds vary proportions and pose
-// within ranges wider than the paper's cast (thick legs, long necks, short tails). Throws InputError for
-// an unknown animal.
-Anatomy animal_anatomy(const std::string& animal, unsigned seed = 0);
-
 struct DrawnCharacter {
   cv::Mat image;                                 // BGRA, transparent background, anti-aliased
+  // CV_8U, 255 along the outer edge of each near leg's outline where it lies over the body or a far leg,
+  // but for a hinge over the top of the leg: where a mesh that moves the legs is cut, so the leg slides
+  // over what is behind it (a single-layer mesh joined there tears).
+  cv::Mat leg_cuts;
   Skeleton skeleton;                             // the generator's own joints and bones, labelled A/C/E
   std::map<std::string, Eigen::Vector2d> joints; // every named joint, pixels
-  // Semantic points in the shared landmark format: head_tip, tail_tip, front_hooves, hind_hooves, extras.
+  std::vector<std::string> node_names;           // the joint each skeleton node (by id) stands for
+  // Semantic points in the shared landmark format, on the drawn outline: the tips of the nose, the tail
+  // and each foot (near first), and in `extras` every other tip that sticks out (ears, horns, antlers).
   Eigen::Vector2d head_tip, tail_tip;
-  std::vector<Eigen::Vector2d> front_hooves, hind_hooves, ear_tips;
+  std::vector<Eigen::Vector2d> front_hooves, hind_hooves;
+  std::map<std::string, Eigen::Vector2d> extras;
+  // Where the anatomy lies in the picture: pixel = (body-length point - origin) * scale.
+  Eigen::Vector2d origin;
+  double scale = 1;
+  Eigen::Vector2d pixel(const Eigen::Vector2d& q) const { return (q - origin) * scale; }
 };
 
 // Draws `anatomy` facing right, `width` pixels wide (the height follows the proportions).

@@ -1,0 +1,20 @@
+#pragma once
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+#include <vector>
+
+namespace retarget2d {
+
+// Draws a 2D triangle mesh textured with the picture it was cut from, in painter's order, on a
+// transparent canvas: each triangle maps its texture positions affinely to its canvas positions
+// (bilinear texture lookup, alpha composited over what is already drawn).
+//   texture  BGRA (CV_8UC4)
+//   T        #V by 2 texture positions, pixels of `texture`
+//   V        #V by 2 canvas positions, pixels
+//   F        #F by 3 triangles
+//   order    face indices, back to front; empty: 0 .. #F-1
+//   returns  canvas.height by canvas.width BGRA
+cv::Mat render_textured(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eigen::MatrixX2d& V,
+                        const Eigen::MatrixX3i& F, cv::Size canvas, const std::vector<int>& order = {});
+
+} // namespace retarget2d

@@ -4,6 +4,7 @@
 #include "retarget2d/mesh/mesh_quality.h"
 #include "retarget2d/synth/animals.h"
 #include "retarget2d/synth/character.h"
+#include "retarget2d/synth/sheets.h"
 #include "support/test_support.h"
 
 #include <gtest/gtest.h>
@@ -35,6 +36,42 @@ TEST(Character, CommittedDataIsWhatTheGeneratorDraws) {
     EXPECT_EQ(slurp(dir + "/skeleton.json"), skeleton_to_json(c.skeleton) + "\n") << animal;
     EXPECT_EQ(slurp(dir + "/landmarks.json"), landmarks_to_json(c) + "\n") << animal;
   }
+  const cv::Mat sheet = cv::imread(std::string(RETARGET2D_SOURCE_DIR) + "/data/pictures/cast.png");
+  const cv::Mat drawn = cast_sheet();
+  ASSERT_EQ(sheet.size(), drawn.size());
+  EXPECT_EQ(cv::norm(sheet, drawn, cv::NORM_INF), 0);
+}
+
+TEST(Character, EachAnimalHasTheFeaturesThatTellItApart) {
+  const std::map<std::string, std::vector<std::string>> tips{{"goat", {"horn_tip", "beard_tip"}},
+                                                             {"deer", {"antler_tip", "tine_front", "tine_top"}},
+                                                             {"cat", {"ear_tip", "ear_tip_far"}},
+                                                             {"wolf", {"ear_tip", "ear_tip_far"}}};
+  for (const auto& [animal, names] : tips) {
+    const DrawnCharacter c = draw_character(animal_anatomy(animal));
+    for (const auto& n : names) EXPECT_EQ(c.extras.count(n), 1u) << animal << " has no " << n;
+  }
+  // Shapes that are not bones: the camel's hump, the lion's mane and tuft, the wolf's brush.
+  for (const auto& [animal, shape] : std::vector<std::pair<std::string, std::string>>{
+           {"camel", "hump"}, {"lion", "mane"}, {"lion", "tuft"}, {"wolf", "brush"}, {"horse", "mane"}}) {
+    const Anatomy a = animal_anatomy(animal);
+    EXPECT_FALSE(a.segments[segment_index(a, shape)].bone) << animal << " " << shape;
+  }
+  EXPECT_TRUE(animal_anatomy("cat").paws);
+  EXPECT_FALSE(animal_anatomy("horse").paws);
+  EXPECT_TRUE(animal_anatomy("camel").paces);
+}
+
+TEST(Character, SeedsReachFromStandingToAFullGallop) {
+  // Feet spread: from all four under the body to legs stretched fore and aft.
+  double lo = INFINITY, hi = 0;
+  for (unsigned seed = 1; seed < 40; ++seed) {
+    const DrawnCharacter c = draw_character(animal_anatomy("horse", seed), 400);
+    const double reach =
+        std::abs(c.front_hooves[0].x() - c.hind_hooves[0].x()) / (c.joints.at("withers") - c.joints.at("hip")).norm();
+    lo = std::min(lo, reach), hi = std::max(hi, reach);
+  }
+  EXPECT_GT(hi / lo, 2.0) << lo << " .. " << hi;
 }
 
 TEST(Character, EverySeedMeshesIntoOneComponentWithJointsInside) {
@@ -49,9 +86,12 @@ TEST(Character, EverySeedMeshesIntoOneComponentWithJointsInside) {
         EXPECT_GT(fg.mask.at<uchar>(static_cast<int>(p.y()), static_cast<int>(p.x())), 0)
             << animal << " seed " << seed << ": " << name << " outside the silhouette";
       // Every tip sits on the drawn outline: opaque two pixels in from it, towards its joint.
-      std::vector<std::pair<Eigen::Vector2d, std::string>> tips{
-          {c.head_tip, "nose"},          {c.tail_tip, "tail_tip"},         {c.front_hooves[0], "foot_front_near"},
-          {c.front_hooves[1], "foot_front_far"}, {c.hind_hooves[0], "foot_hind_near"}, {c.hind_hooves[1], "foot_hind_far"}};
+      std::vector<std::pair<Eigen::Vector2d, std::string>> tips{{c.head_tip, "nose"},
+                                                                {c.tail_tip, "tail_tip"},
+                                                                {c.front_hooves[0], "foot_front_near"},
+                                                                {c.front_hooves[1], "foot_front_far"},
+                                                                {c.hind_hooves[0], "foot_hind_near"},
+                                                                {c.hind_hooves[1], "foot_hind_far"}};
       for (const auto& [name, p] : c.extras) tips.emplace_back(p, name);
       for (const auto& [tip, joint] : tips) {
         const Eigen::Vector2d inside = tip + 2.0 * (c.joints.at(joint) - tip).normalized();

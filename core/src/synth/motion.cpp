@@ -116,6 +116,24 @@ Motion make_motion(const std::string& animal, const std::string& gait, const Mot
       J.row(static_cast<Eigen::Index>(n)) = m.character.pixel(joints.at(m.character.node_names[n])).transpose();
     m.joints.push_back(J);
   }
+  // A joint shows when the parts drawn at it and around it (half its radius away) in the base pose are
+  // all segments meeting there.
+  const auto rest_joints = joint_positions(rest);
+  for (const std::string& name : m.character.node_names) {
+    const double r = name == "hip" ? trunk_r : rest.segments[segment_index(rest, name)].r1;
+    Eigen::MatrixX2d around(9, 2);
+    for (int i = 0; i < 9; ++i) {
+      const double t = 2 * M_PI * i / 8, d = i == 8 ? 0 : 0.5 * r;
+      around.row(i) = rest_joints.at(name).transpose() + d * Eigen::RowVector2d(std::cos(t), std::sin(t));
+    }
+    for (const int owner : segment_owners(rest, around)) {
+      const auto& s = rest.segments[owner];
+      if (s.name != name && s.parent != name) {
+        m.hidden.push_back(name);
+        break;
+      }
+    }
+  }
   Eigen::MatrixX2d centroids(F.rows(), 2);
   for (Eigen::Index f = 0; f < F.rows(); ++f) centroids.row(f) = (B.row(F(f, 0)) + B.row(F(f, 1)) + B.row(F(f, 2))) / 3;
   for (const int owner : segment_owners(rest, centroids))
@@ -138,6 +156,7 @@ std::string motion_joints_to_json(const Motion& m) {
                         {"recipe", m.recipe},
                         {"names", m.character.node_names},
                         {"stretched", m.stretched},
+                        {"hidden", m.hidden},
                         {"skeleton", nlohmann::json::parse(skeleton_to_json(m.character.skeleton))},
                         {"frames", frames}}
       .dump(1);

@@ -13,9 +13,9 @@ namespace retarget2d {
 //   smooth   weights blended over 0.6 of the trunk's radius
 //   stretch  weights blended over half that, and the trunk squashes and stretches by 6 % twice a cycle
 struct MotionOptions {
-  int frames = 24;      // over one cycle
-  int triangles = 800;  // asked of the mesh stage; the leg cuts add some
-  int width = 1000;     // of the character's picture, pixels
+  int frames = 24;     // over one cycle
+  int triangles = 800; // asked of the mesh stage; the leg cuts add some
+  int width = 1000;    // of the character's picture, pixels
   std::string recipe = "smooth";
 };
 
@@ -28,8 +28,11 @@ struct Motion {
   std::vector<Eigen::MatrixX2d> frames; // #V by 2 vertex positions per frame, pixels of the picture
   std::vector<Eigen::MatrixX2d> joints; // #nodes by 2 ground-truth skeleton node positions per frame
   std::vector<std::string> stretched;   // segments whose length changes by design (squash and stretch)
-  std::vector<int> face_layers;         // per face 0 far, 1 body, 2 near: the order to draw them in
-  double sigma = 0;                     // the weights' blending distance it settled on, pixels
+  // Joints drawn over by another part in the base pose (the far legs' tops behind the body): a
+  // single-layer mesh carries what is drawn there, so these are ground truth the mesh cannot follow.
+  std::vector<std::string> hidden;
+  std::vector<int> face_layers; // per face 0 far, 1 body, 2 near: the order to draw them in
+  double sigma = 0;             // the weights' blending distance it settled on, pixels
 };
 
 // Poses the animal's skeleton over one cycle of `gait` and deforms its mesh with smooth skinning

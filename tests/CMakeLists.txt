@@ -23,9 +23,9 @@ endfunction()
 
 retarget2d_test(test_image image/read_image_test.cpp image/foreground_mask_test.cpp)
 retarget2d_test(test_mesh mesh/outline_test.cpp mesh/triangulate_outline_test.cpp mesh/mesh_from_image_test.cpp
-  mesh/real_data_test.cpp)
+  mesh/real_data_test.cpp mesh/cotan_laplacian_test.cpp)
 retarget2d_test(test_io io/mesh_io_test.cpp io/sequence_io_test.cpp)
-retarget2d_test(test_render render/mesh_overlay_test.cpp)
+retarget2d_test(test_render render/mesh_overlay_test.cpp render/render_textured_test.cpp)
 retarget2d_test(test_skeleton skeleton/skeleton_test.cpp)
 target_link_libraries(test_skeleton PRIVATE nlohmann_json::nlohmann_json)
 retarget2d_test(test_synth synth/character_test.cpp synth/motion_test.cpp)

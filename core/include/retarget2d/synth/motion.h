@@ -10,7 +10,7 @@ namespace retarget2d {
 
 // How a reference motion is made. The two recipes move the same skeleton the same way; they differ in
 // how the mesh follows it, so that the joint finder can be shown not to depend on the recipe:
-//   smooth   weights blended over 0.6 of the trunk's radius
+//   smooth   weights blended over 0.2 of the trunk's radius, smoothed further only where a triangle folds
 //   stretch  weights blended over half that, and the trunk squashes and stretches by 6 % twice a cycle
 struct MotionOptions {
   int frames = 24;     // over one cycle

@@ -7,15 +7,23 @@ add_library(retarget2d_core
   src/mesh/mesh_quality.cpp
   src/mesh/mesh_from_image.cpp
   src/mesh/cotan_laplacian.cpp
+  src/mesh/mesh_mask.cpp
   src/io/atomic_file.cpp
   src/io/mesh_io.cpp
   src/io/image_io.cpp
   src/io/text_file.cpp
   src/io/skeleton_json.cpp
   src/io/sequence_io.cpp
+  src/render/checkerboard.cpp
   src/render/mesh_overlay.cpp
+  src/render/skeleton_overlay.cpp
   src/render/render_textured.cpp
   src/skeleton/skeleton.cpp
+  src/skeleton/curve_evolution.cpp
+  src/skeleton/medial_axis.cpp
+  src/skeleton/node_labels.cpp
+  src/skeleton/skeleton_from_mask.cpp
+  src/skeleton/skeleton_from_file.cpp
   src/synth/anatomy.cpp
   src/synth/animals.cpp
   src/synth/gait.cpp
@@ -37,5 +45,5 @@ target_compile_definitions(retarget2d_core PUBLIC _USE_MATH_DEFINES)
 set_source_files_properties(src/mesh/triangulate_outline.cpp PROPERTIES COMPILE_OPTIONS "-Wno-unused-parameter")
 target_link_libraries(retarget2d_core PRIVATE CGAL::CGAL)
 
-add_executable(retarget2d cli/main.cpp cli/mesh_command.cpp cli/draw_command.cpp)
+add_executable(retarget2d cli/main.cpp cli/mesh_command.cpp cli/skeleton_command.cpp cli/draw_command.cpp)
 target_link_libraries(retarget2d PRIVATE retarget2d::core CLI11::CLI11 nlohmann_json::nlohmann_json retarget2d_warnings)

@@ -15,6 +15,13 @@ struct MeshArgs {
 };
 int mesh_command(const MeshArgs& args);
 
+struct SkeletonArgs {
+  std::string input, output, overlay, image;
+  int corners = 32;
+  bool json = false;
+};
+int skeleton_command(const SkeletonArgs& args);
+
 struct DrawArgs {
   std::string animal, output;
   unsigned seed = 0;

@@ -26,6 +26,19 @@ int main(int argc, char** argv) {
   mesh_cmd->add_option("--overlay", mesh.overlay, "PNG of the mesh over the image (bad triangles orange)");
   mesh_cmd->add_flag("--json", mesh.json, "print a one-object summary on stdout");
 
+  cli::SkeletonArgs skeleton;
+  CLI::App* skeleton_cmd =
+      app.add_subcommand("skeleton", "pruned skeleton with A/C/E node labels, of an image, a mesh or a skeleton file");
+  skeleton_cmd->add_option("INPUT", skeleton.input, "image, mesh (.obj .off .ply) or skeleton (.json, checked)")
+      ->required();
+  skeleton_cmd->add_option("-o,--output", skeleton.output, "skeleton JSON to write")->required();
+  skeleton_cmd->add_option("--overlay", skeleton.overlay, "PNG of the skeleton over the character");
+  skeleton_cmd->add_option("--image", skeleton.image, "for a skeleton file: the character it belongs to");
+  skeleton_cmd->add_option("--corners", skeleton.corners, "corners the outline keeps under curve evolution")
+      ->default_val(skeleton.corners)
+      ->check(CLI::Range(4, 400));
+  skeleton_cmd->add_flag("--json", skeleton.json, "print a one-object summary on stdout");
+
   cli::DrawArgs draw;
   CLI::App* draw_cmd = app.add_subcommand("draw", "draw one of the project's cartoon animals with its ground truth");
   draw_cmd->add_option("ANIMAL", draw.animal, "animal to draw")->required();
@@ -73,6 +86,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*mesh_cmd) return cli::mesh_command(mesh);
+    if (*skeleton_cmd) return cli::skeleton_command(skeleton);
     if (*draw_cmd) return cli::draw_command(draw);
     if (*cast_cmd) return cli::cast_command(cast);
     if (*motion_cmd) return cli::motion_command(motion);

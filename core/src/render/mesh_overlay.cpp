@@ -1,34 +1,17 @@
 #include "retarget2d/render/mesh_overlay.h"
 
+#include "retarget2d/render/checkerboard.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
 
 namespace retarget2d {
-namespace {
-
-// The image over a light checkerboard, so transparent parts read as transparent.
-cv::Mat flatten(const cv::Mat& bgra) {
-  cv::Mat out(bgra.size(), CV_8UC3);
-  const int cell = std::max(8, std::max(bgra.cols, bgra.rows) / 64);
-  for (int r = 0; r < bgra.rows; ++r)
-    for (int c = 0; c < bgra.cols; ++c) {
-      const cv::Vec4b p = bgra.at<cv::Vec4b>(r, c);
-      const double a = p[3] / 255.0, bg = ((r / cell + c / cell) % 2) ? 235 : 250;
-      out.at<cv::Vec3b>(r, c) =
-          cv::Vec3b(static_cast<uchar>(a * p[0] + (1 - a) * bg), static_cast<uchar>(a * p[1] + (1 - a) * bg),
-                    static_cast<uchar>(a * p[2] + (1 - a) * bg));
-    }
-  return out;
-}
-
-} // namespace
-
 cv::Mat mesh_overlay(const cv::Mat& image, const Mesh& mesh, double min_angle, int max_side) {
   const double scale = static_cast<double>(max_side) / std::max(image.cols, image.rows);
   cv::Mat pic;
-  cv::resize(flatten(image), pic, cv::Size(), scale, scale, scale < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+  cv::resize(on_checkerboard(image), pic, cv::Size(), scale, scale, scale < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
   // Fixed-point drawing (4 fractional bits) keeps sub-pixel positions of small triangles.
   constexpr int kShift = 4;
   auto at = [&](Mesh::VertexHandle v) {

@@ -85,7 +85,8 @@ Anatomy build(const std::string& animal, const Build& b, const Variation& v) {
   const double L = b.leg * v.leg, lr = b.leg_r * std::sqrt(v.thick);
   for (const Layer layer : {Layer::Far, Layer::Near}) {
     // Far legs stand a step apart from the near ones, so all four show in side view.
-    const double spread = layer == Layer::Far ? -7 : 7;
+    // Paws point forward: their legs stand further apart, so no paw hides another.
+    const double spread = (layer == Layer::Far ? -1 : 1) * (b.paws ? 12 : 7);
     const std::string side = layer == Layer::Far ? "far" : "near";
     if (b.paws) {
       add_leg(a, "withers", "front_" + side, {"shoulder", "elbow", "knee"}, {0.24, 0.3 * L, 0.3 * L, 0.11},

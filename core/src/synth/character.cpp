@@ -171,7 +171,12 @@ DrawnCharacter draw_character(const Anatomy& a, int width) {
         }
     }
     const Eigen::Vector2d d = (ends.end[i] - ends.start[i]).normalized();
-    return out.pixel(ends.end[i] + (a.segments[i].r1 + kOutline) * d);
+    const Eigen::Vector2d p = out.pixel(ends.end[i] + (a.segments[i].r1 + kOutline) * d);
+    // Hidden when the silhouette goes on past it: drawn over, or inside another part.
+    const Eigen::Vector2d past = p + 2.0 * d;
+    const int x = static_cast<int>(past.x()), y = static_cast<int>(past.y());
+    if (x >= 0 && y >= 0 && x < width && y < height && out.image.at<cv::Vec4b>(y, x)[3] > 127) out.hidden.push_back(name);
+    return p;
   };
   out.head_tip = tip("nose"), out.tail_tip = tip("tail_tip");
   out.front_hooves = {tip("foot_front_near"), tip("foot_front_far")};
@@ -203,6 +208,7 @@ std::string landmarks_to_json(const DrawnCharacter& c) {
                         {"front_hooves", pts(c.front_hooves)},
                         {"hind_hooves", pts(c.hind_hooves)},
                         {"extras", named(c.extras)},
+                        {"hidden", c.hidden},
                         {"joints", named(c.joints)}}
       .dump(1);
 }

@@ -24,6 +24,7 @@ struct DrawnCharacter {
   Eigen::Vector2d head_tip, tail_tip;
   std::vector<Eigen::Vector2d> front_hooves, hind_hooves;
   std::map<std::string, Eigen::Vector2d> extras;
+  std::vector<std::string> hidden; // tips (by joint name) that do not stick out of the silhouette
   // Where the anatomy lies in the picture: pixel = (body-length point - origin) * scale.
   Eigen::Vector2d origin;
   double scale = 1;

@@ -1,0 +1,13 @@
+#pragma once
+#include "retarget2d/mesh/mesh.h"
+
+#include <opencv2/core.hpp>
+
+namespace retarget2d {
+
+// The silhouette a mesh covers, rasterised: CV_8U, 255 inside a face, in the mesh's own pixel coordinates
+// (pixel (x, y) covers [x, x+1) by [y, y+1)), just large enough to hold it. Throws InputError when the
+// mesh has coordinates below zero or over 16384 (it is not in image pixels).
+cv::Mat mesh_mask(const Mesh& mesh);
+
+} // namespace retarget2d

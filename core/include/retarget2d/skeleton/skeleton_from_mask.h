@@ -1,0 +1,41 @@
+#pragma once
+#include "retarget2d/skeleton/skeleton.h"
+
+#include <opencv2/core.hpp>
+
+namespace retarget2d {
+
+// Every length here is relative (to the shape's size or to its local half-thickness r), so a drawing
+// gives the same skeleton at any resolution.
+struct SkeletonOptions {
+  // Corners the outer contour keeps under discrete curve evolution; each convex one may end a branch.
+  int corners = 32;
+  // ... or fewer: evolution stops before removing a corner more relevant than this (0: never).
+  double relevance = 0;
+  // An end branch that, run out to the outline, reaches less than this many r past the inscribed circle
+  // of the junction it leaves is a bump (a rump, a chest) or the second corner of one rounded tip (a
+  // hoof): pruned. Ears and short tails reach further.
+  double spur = 0.15;
+  // Two end branches both shorter than this many r, out of a junction with only one other bone, are the
+  // two corners of one tip (a flat hoof): one branch to the tip's apex replaces them.
+  double fork = 2.5;
+  // Junctions joined by a straight line shorter than this many r (the larger of the two) are one
+  // junction found twice (method 2.2): merged at their mean.
+  double merge = 1.5;
+  // A bone turning by more than this (degrees) gets a connection node there: knees, hocks.
+  double bend = 28;
+  // The label circle: this many r around a node (method 2.1).
+  double circle = 1.5;
+  // Boundary samples: one every this fraction of the shape's size (longer side of its bounding box).
+  double spacing = 0.0025;
+};
+
+// The pruned skeleton of a silhouette (method 1.3): the outline's Voronoi medial axis pruned by discrete
+// curve evolution (Bai, Latecki and Liu 2007), cleaned of bumps and duplicate junctions, end branches
+// run out to the outline, connection nodes where a branch bends, nodes labelled by the circle test.
+// Node radius and bone radius carry the local half-thickness.
+//   mask  CV_8U, nonzero on the character (one component, as foreground_mask makes)
+// Throws InputError when the shape is too thin or small to have a skeleton.
+Skeleton skeleton_from_mask(const cv::Mat& mask, const SkeletonOptions& options = {});
+
+} // namespace retarget2d

@@ -1,0 +1,68 @@
+#include "retarget2d/skeleton/skeleton_from_file.h"
+
+#include "retarget2d/error.h"
+#include "retarget2d/image/foreground_mask.h"
+#include "retarget2d/image/read_image.h"
+#include "retarget2d/io/mesh_io.h"
+#include "retarget2d/io/skeleton_json.h"
+#include "retarget2d/mesh/mesh_mask.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <filesystem>
+
+namespace retarget2d {
+namespace {
+
+std::string extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+FileSkeleton from_image(const std::string& path, const SkeletonOptions& options) {
+  FileSkeleton out;
+  const Image image = read_image(path);
+  try {
+    out.mask = foreground_mask(image).mask;
+    out.skeleton = skeleton_from_mask(out.mask, options);
+  } catch (const InputError& e) {
+    rethrow_with_file(path, e);
+  }
+  out.picture = image.bgra;
+  return out;
+}
+
+} // namespace
+
+FileSkeleton skeleton_from_file(const std::string& path, const SkeletonOptions& options, const std::string& image) {
+  const std::string ext = extension(path);
+  if (ext == ".json") {
+    FileSkeleton out;
+    out.skeleton = read_skeleton(path);
+    if (!image.empty()) {
+      const FileSkeleton character = from_image(image, options);
+      const cv::Rect box = cv::boundingRect(character.mask);
+      check_inside(out.skeleton, character.mask, 0.02 * std::max(box.width, box.height), path);
+      out.picture = character.picture, out.mask = character.mask;
+    }
+    return out;
+  }
+  if (ext == ".obj" || ext == ".off" || ext == ".ply") {
+    FileSkeleton out;
+    const Mesh mesh = read_mesh(path);
+    try {
+      out.mask = mesh_mask(mesh);
+      out.skeleton = skeleton_from_mask(out.mask, options);
+    } catch (const InputError& e) {
+      rethrow_with_file(path, e);
+    }
+    out.picture = cv::Mat(out.mask.size(), CV_8UC4, cv::Scalar(0, 0, 0, 0));
+    out.picture.setTo(cv::Scalar(200, 200, 200, 255), out.mask);
+    return out;
+  }
+  return from_image(path, options);
+}
+
+} // namespace retarget2d

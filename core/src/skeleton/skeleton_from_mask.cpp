@@ -1,0 +1,451 @@
+#include "retarget2d/skeleton/skeleton_from_mask.h"
+
+#include "retarget2d/error.h"
+#include "retarget2d/mesh/outline.h"
+#include "retarget2d/skeleton/curve_evolution.h"
+#include "retarget2d/skeleton/medial_axis.h"
+#include "retarget2d/skeleton/node_labels.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <queue>
+#include <set>
+
+namespace retarget2d {
+namespace {
+
+// Samples a closed polygon every `h` along its length.
+Eigen::MatrixX2d resample(const Eigen::MatrixX2d& P, double h) {
+  std::vector<Eigen::RowVector2d> out;
+  const Eigen::Index n = P.rows();
+  double carry = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Eigen::RowVector2d a = P.row(i), b = P.row((i + 1) % n);
+    const double len = (b - a).norm();
+    double t = carry;
+    for (; t < len; t += h) out.push_back(a + (b - a) * (t / len));
+    carry = t - len;
+  }
+  Eigen::MatrixX2d S(static_cast<Eigen::Index>(out.size()), 2);
+  for (size_t i = 0; i < out.size(); ++i) S.row(static_cast<Eigen::Index>(i)) = out[i];
+  return S;
+}
+
+// The skeleton while it is cleaned: nodes and bones that can die, merge and split.
+struct Graph {
+  struct Node {
+    Eigen::Vector2d p;
+    double r = 0;
+    bool alive = true;
+  };
+  struct Bone {
+    int a = 0, b = 0;
+    std::vector<Eigen::Vector2d> path; // from a to b
+    std::vector<double> r;
+    bool alive = true;
+  };
+  std::vector<Node> nodes;
+  std::vector<Bone> bones;
+
+  std::vector<int> at(int n) const {
+    std::vector<int> out;
+    for (size_t i = 0; i < bones.size(); ++i)
+      if (bones[i].alive && (bones[i].a == n || bones[i].b == n)) out.push_back(static_cast<int>(i));
+    return out;
+  }
+  int degree(int n) const {
+    int d = 0;
+    for (const int i : at(n)) d += bones[i].a == bones[i].b ? 2 : 1;
+    return d;
+  }
+  static double length(const Bone& b) {
+    double len = 0;
+    for (size_t i = 1; i < b.path.size(); ++i) len += (b.path[i] - b.path[i - 1]).norm();
+    return len;
+  }
+  // Bone i as seen from node n: its path starting at n.
+  Bone from(int i, int n) const {
+    Bone b = bones[i];
+    if (b.a != n) {
+      std::reverse(b.path.begin(), b.path.end()), std::reverse(b.r.begin(), b.r.end());
+      std::swap(b.a, b.b);
+    }
+    return b;
+  }
+  // Joins the two bones of every node with exactly two (not a loop) into one.
+  void dissolve_connections() {
+    for (size_t n = 0; n < nodes.size(); ++n) {
+      if (!nodes[n].alive) continue;
+      const auto bs = at(static_cast<int>(n));
+      if (bs.size() != 2) continue;
+      Bone x = from(bs[0], static_cast<int>(n)), y = from(bs[1], static_cast<int>(n));
+      if (x.b == static_cast<int>(n) || y.b == static_cast<int>(n)) continue; // a loop through n
+      std::reverse(x.path.begin(), x.path.end()), std::reverse(x.r.begin(), x.r.end());
+      Bone joined{x.b, y.b, x.path, x.r, true};
+      joined.path.insert(joined.path.end(), y.path.begin() + 1, y.path.end());
+      joined.r.insert(joined.r.end(), y.r.begin() + 1, y.r.end());
+      bones[bs[0]].alive = bones[bs[1]].alive = false;
+      nodes[n].alive = false;
+      bones.push_back(joined);
+    }
+  }
+};
+
+// Chains of the medial axis between its vertices of degree other than 2, on its largest component.
+Graph chains(const MedialAxis& axis) {
+  const Eigen::Index m = axis.points.rows();
+  std::vector<std::vector<int>> adj(m);
+  for (const auto& e : axis.edges)
+    if (e[0] != e[1]) adj[e[0]].push_back(e[1]), adj[e[1]].push_back(e[0]);
+  for (auto& a : adj) std::sort(a.begin(), a.end()), a.erase(std::unique(a.begin(), a.end()), a.end());
+  // Largest connected component.
+  std::vector<int> comp(m, -1);
+  int best = -1, best_size = 0;
+  for (Eigen::Index s = 0, c = 0; s < m; ++s) {
+    if (comp[s] >= 0 || adj[s].empty()) continue;
+    int size = 0;
+    std::queue<int> q;
+    q.push(static_cast<int>(s)), comp[s] = static_cast<int>(c);
+    while (!q.empty()) {
+      const int u = q.front();
+      q.pop(), ++size;
+      for (const int v : adj[u])
+        if (comp[v] < 0) comp[v] = static_cast<int>(c), q.push(v);
+    }
+    if (size > best_size) best_size = size, best = static_cast<int>(c);
+    ++c;
+  }
+  Graph g;
+  if (best < 0) return g;
+  std::map<int, int> node_of;
+  auto node = [&](int v) {
+    auto [it, added] = node_of.try_emplace(v, static_cast<int>(g.nodes.size()));
+    if (added) g.nodes.push_back({axis.points.row(v).transpose(), axis.radius(v), true});
+    return it->second;
+  };
+  auto is_node = [&](int v) { return adj[v].size() != 2; };
+  std::vector<int> starts;
+  for (Eigen::Index v = 0; v < m; ++v)
+    if (comp[v] == best && is_node(static_cast<int>(v))) starts.push_back(static_cast<int>(v));
+  if (starts.empty()) // a ring: start anywhere on it
+    for (Eigen::Index v = 0; v < m && starts.empty(); ++v)
+      if (comp[v] == best) starts.push_back(static_cast<int>(v));
+  std::set<std::pair<int, int>> walked;
+  for (const int s : starts)
+    for (const int first : adj[s]) {
+      if (walked.count({s, first})) continue;
+      Graph::Bone b;
+      b.path = {axis.points.row(s).transpose()}, b.r = {axis.radius(s)};
+      int prev = s, cur = first;
+      walked.insert({s, first}), walked.insert({first, s});
+      while (true) {
+        b.path.push_back(axis.points.row(cur).transpose()), b.r.push_back(axis.radius(cur));
+        if (is_node(cur) || cur == s) break;
+        const int next = adj[cur][0] == prev ? adj[cur][1] : adj[cur][0];
+        walked.insert({cur, next}), walked.insert({next, cur});
+        prev = cur, cur = next;
+      }
+      b.a = node(s), b.b = node(cur);
+      g.bones.push_back(b);
+    }
+  return g;
+}
+
+// The arc-length point of a path at distance d from its start (its end when shorter).
+Eigen::Vector2d along(const std::vector<Eigen::Vector2d>& path, double d) {
+  for (size_t i = 1; i < path.size(); ++i) {
+    const double len = (path[i] - path[i - 1]).norm();
+    if (d <= len && len > 0) return path[i - 1] + (path[i] - path[i - 1]) * (d / len);
+    d -= len;
+  }
+  return path.back();
+}
+
+// The last point inside the mask on the ray from p along unit direction d.
+Eigen::Vector2d run_to_outline(Eigen::Vector2d p, const Eigen::Vector2d& d, const cv::Mat& mask) {
+  for (int step = 0; step < 4 * (mask.cols + mask.rows); ++step) {
+    const Eigen::Vector2d q = p + 0.5 * d;
+    const int x = static_cast<int>(std::floor(q.x())), y = static_cast<int>(std::floor(q.y()));
+    if (x < 0 || y < 0 || x >= mask.cols || y >= mask.rows || !mask.at<uchar>(y, x)) break;
+    p = q;
+  }
+  return p;
+}
+
+double angle_of(const Eigen::Vector2d& v) {
+  return std::atan2(v.y(), v.x()) * 180 / M_PI;
+}
+
+double angle_between(double a, double b) {
+  double d = std::fmod(std::abs(a - b), 360.0);
+  return d > 180 ? 360 - d : d;
+}
+
+// Merges junctions joined by a short straight line (method 2.2), until none is left.
+void merge_duplicate_junctions(Graph& g, const SkeletonOptions& o) {
+  for (bool changed = true; changed;) {
+    changed = false;
+    // Duplicate junctions: a short, straight line between two junctions, leaving one at a and the
+    // other at a + 180 degrees.
+    for (size_t i = 0; i < g.bones.size(); ++i) {
+      auto& b = g.bones[i];
+      if (!b.alive || b.a == b.b || g.degree(b.a) < 3 || g.degree(b.b) < 3) continue;
+      const double len = Graph::length(b), r = std::max(g.nodes[b.a].r, g.nodes[b.b].r);
+      if (len >= o.merge * r) continue;
+      const Eigen::Vector2d pa = g.nodes[b.a].p, pb = g.nodes[b.b].p;
+      const double out_a = angle_of(along(b.path, 0.5 * len) - pa);
+      std::vector<Eigen::Vector2d> back(b.path.rbegin(), b.path.rend());
+      const double out_b = angle_of(along(back, 0.5 * len) - pb);
+      if (angle_between(out_a, out_b + 180) > 30) continue; // the line bends: two real junctions
+      const int keep = b.a, gone = b.b;
+      g.nodes[keep].p = 0.5 * (pa + pb), g.nodes[keep].r = r;
+      g.nodes[gone].alive = false, b.alive = false;
+      for (auto& o2 : g.bones) {
+        if (!o2.alive) continue;
+        if (o2.a == gone) o2.a = keep, o2.path.front() = g.nodes[keep].p;
+        if (o2.b == gone) o2.b = keep, o2.path.back() = g.nodes[keep].p;
+        if (o2.a == keep) o2.path.front() = g.nodes[keep].p;
+        if (o2.b == keep) o2.path.back() = g.nodes[keep].p;
+      }
+      changed = true;
+    }
+    g.dissolve_connections();
+  }
+}
+
+// Tip forks: a junction with one limb coming in and two short end branches out of it is one tip with two
+// corners (toe and heel of a flat hoof, the round end of a tail). One straight branch to the outline,
+// between the two, replaces them: the end node lands on the tip's apex, not on a corner.
+void merge_tip_forks(Graph& g, const cv::Mat& mask, double fork) {
+  for (size_t n = 0; n < g.nodes.size(); ++n) {
+    const auto bs = g.at(static_cast<int>(n));
+    if (!g.nodes[n].alive || bs.size() != 3) continue;
+    std::vector<int> ends;
+    for (const int i : bs) {
+      const int other = g.bones[i].a == static_cast<int>(n) ? g.bones[i].b : g.bones[i].a;
+      if (g.degree(other) == 1 && Graph::length(g.bones[i]) < fork * g.nodes[n].r) ends.push_back(i);
+    }
+    if (ends.size() != 2) continue;
+    const Eigen::Vector2d j = g.nodes[n].p;
+    Eigen::Vector2d mid = Eigen::Vector2d::Zero();
+    for (const int i : ends) {
+      const int other = g.bones[i].a == static_cast<int>(n) ? g.bones[i].b : g.bones[i].a;
+      mid += 0.5 * g.nodes[other].p;
+      g.bones[i].alive = false, g.nodes[other].alive = false;
+    }
+    if ((mid - j).norm() <= 0) continue;
+    const Eigen::Vector2d tip = run_to_outline(j, (mid - j).normalized(), mask);
+    const int e = static_cast<int>(g.nodes.size());
+    g.nodes.push_back({tip, g.nodes[n].r, true});
+    g.bones.push_back({static_cast<int>(n), e, {j, tip}, {g.nodes[n].r, 0.0}, true});
+  }
+  g.dissolve_connections();
+}
+
+// Removes end branches that, run out to the outline, reach less than `spur` r past the inscribed circle of
+// the junction they leave: a bump of the outline, or the second of two corners of one rounded tip.
+void prune_spurs(Graph& g, const SkeletonOptions& o) {
+  for (bool changed = true; changed;) {
+    changed = false;
+    // Spurs, shortest first, so two bumps at one junction do not keep each other.
+    std::vector<std::pair<double, int>> spurs;
+    for (size_t i = 0; i < g.bones.size(); ++i) {
+      const auto& b = g.bones[i];
+      if (!b.alive || b.a == b.b) continue;
+      const int da = g.degree(b.a), db = g.degree(b.b);
+      if ((da == 1) == (db == 1)) continue; // not an end branch (or a lone bone)
+      const int junction = da == 1 ? b.b : b.a;
+      const double reach = Graph::length(b) - g.nodes[junction].r;
+      if (reach < o.spur * g.nodes[junction].r) spurs.emplace_back(reach / g.nodes[junction].r, static_cast<int>(i));
+    }
+    std::sort(spurs.begin(), spurs.end());
+    for (const auto& [reach, i] : spurs) {
+      const auto& b = g.bones[i];
+      const int end = g.degree(b.a) == 1 ? b.a : b.b, junction = end == b.a ? b.b : b.a;
+      if (!b.alive || g.degree(junction) < 3) continue; // its junction has become a plain bend
+      g.bones[i].alive = false, g.nodes[end].alive = false;
+      changed = true;
+    }
+    g.dissolve_connections();
+  }
+}
+
+// Runs each end branch on to the outline, as Bai et al.'s branches reach the contour: the end node lands
+// at the tip of the foot, the muzzle, the tail. Inside the inscribed disc of a rounded tip the medial
+// axis hooks off to a corner, so that last stretch (one tip radius) is replaced by a straight run along
+// the branch's direction just before it.
+void reach_outline(Graph& g, const cv::Mat& mask) {
+  for (auto& b : g.bones) {
+    if (!b.alive) continue;
+    for (const bool at_b : {false, true}) {
+      const int n = at_b ? b.b : b.a;
+      if (g.degree(n) != 1) continue;
+      if (at_b) std::reverse(b.path.begin(), b.path.end()), std::reverse(b.r.begin(), b.r.end());
+      // b.path now starts at the end node.
+      const double r_tip = std::max(1.0, b.r.front()), length = Graph::length(b);
+      const double keep = std::min(r_tip, 0.5 * length);
+      const Eigen::Vector2d start = along(b.path, keep), back = along(b.path, std::min(3 * r_tip, length));
+      Eigen::Vector2d d = start - back;
+      if (d.norm() > 0) {
+        const Eigen::Vector2d p = run_to_outline(start, d.normalized(), mask);
+        // Drop the hook: every path point closer to the tip (along the path) than `keep`.
+        double arc = 0;
+        size_t first = 1;
+        for (; first < b.path.size(); ++first) {
+          arc += (b.path[first] - b.path[first - 1]).norm();
+          if (arc > keep) break;
+        }
+        std::vector<Eigen::Vector2d> path{p, start};
+        std::vector<double> r{0.0, b.r[std::min(first, b.r.size() - 1)]};
+        path.insert(path.end(), b.path.begin() + static_cast<long>(std::min(first, b.path.size() - 1)), b.path.end());
+        r.insert(r.end(), b.r.begin() + static_cast<long>(std::min(first, b.r.size() - 1)), b.r.end());
+        b.path = path, b.r = r;
+        g.nodes[n].p = p;
+        g.nodes[n].r = r_tip; // the tip's own thickness labels it, not zero
+      }
+      if (at_b) std::reverse(b.path.begin(), b.path.end()), std::reverse(b.r.begin(), b.r.end());
+    }
+  }
+}
+
+// Douglas-Peucker corner indices of a path (both ends included).
+void simplify(const std::vector<Eigen::Vector2d>& P, size_t i, size_t j, double tol, std::vector<size_t>& out) {
+  double worst = 0;
+  size_t at = i;
+  const Eigen::Vector2d a = P[i], d = P[j] - P[i];
+  const double len = d.norm();
+  for (size_t k = i + 1; k < j; ++k) {
+    const Eigen::Vector2d v = P[k] - a;
+    const double dist = len > 0 ? std::abs(d.x() * v.y() - d.y() * v.x()) / len : v.norm();
+    if (dist > worst) worst = dist, at = k;
+  }
+  if (worst <= tol) return;
+  simplify(P, i, at, tol, out);
+  out.push_back(at);
+  simplify(P, at, j, tol, out);
+}
+
+// Splits each bone where its path turns by more than `bend` degrees: connection nodes at knees and hocks.
+// No cut falls inside the label circle (`circle` r) of a node, its own or either end's: the circle test
+// could not see it.
+void split_at_bends(Graph& g, double bend, double circle) {
+  const size_t count = g.bones.size();
+  for (size_t i = 0; i < count; ++i) {
+    if (!g.bones[i].alive) continue;
+    const Graph::Bone b = g.bones[i];
+    std::vector<double> sorted_r(b.r.begin(), b.r.end());
+    std::nth_element(sorted_r.begin(), sorted_r.begin() + sorted_r.size() / 2, sorted_r.end());
+    const double tol = std::max(1.0, 0.5 * sorted_r[sorted_r.size() / 2]);
+    std::vector<size_t> corners{0};
+    simplify(b.path, 0, b.path.size() - 1, tol, corners);
+    corners.push_back(b.path.size() - 1);
+    std::vector<double> arc(b.path.size(), 0.0);
+    for (size_t k = 1; k < b.path.size(); ++k) arc[k] = arc[k - 1] + (b.path[k] - b.path[k - 1]).norm();
+    std::vector<size_t> cuts;
+    double last = 0;
+    const double ra = circle * g.nodes[b.a].r, rb = circle * g.nodes[b.b].r;
+    for (size_t k = 1; k + 1 < corners.size(); ++k) {
+      const Eigen::Vector2d in = b.path[corners[k]] - b.path[corners[k - 1]];
+      const Eigen::Vector2d out = b.path[corners[k + 1]] - b.path[corners[k]];
+      const size_t c = corners[k];
+      const double own = circle * b.r[c];
+      if (angle_between(angle_of(in), angle_of(out)) > bend && arc[c] - last > std::max(ra, own) &&
+          arc.back() - arc[c] > std::max(rb, own))
+        cuts.push_back(c), last = arc[c];
+    }
+    if (cuts.empty()) continue;
+    g.bones[i].alive = false;
+    int from = b.a;
+    size_t start = 0;
+    cuts.push_back(b.path.size() - 1);
+    for (const size_t c : cuts) {
+      int to = b.b;
+      if (c != b.path.size() - 1) {
+        to = static_cast<int>(g.nodes.size());
+        g.nodes.push_back({b.path[c], b.r[c], true});
+      }
+      Graph::Bone piece{from, to, {b.path.begin() + start, b.path.begin() + c + 1}, {b.r.begin() + start, b.r.begin() + c + 1}, true};
+      g.bones.push_back(piece);
+      from = to, start = c;
+    }
+  }
+}
+
+} // namespace
+
+Skeleton skeleton_from_mask(const cv::Mat& mask, const SkeletonOptions& o) {
+  CV_Assert(mask.type() == CV_8U);
+  const cv::Rect box = cv::boundingRect(mask);
+  const double size = std::max(box.width, box.height);
+  if (size < 8) throw InputError("the shape is too small to have a skeleton (" + std::to_string(box.width) + " by " +
+                                 std::to_string(box.height) + " pixels)");
+  const Outline outline = outline_from_mask(mask, std::max(0.3, 0.001 * size));
+  const double h = o.spacing * size;
+
+  // Boundary samples, each loop partitioned at its convex curve-evolution corners.
+  std::vector<Eigen::MatrixX2d> loops;
+  std::vector<int> part;
+  int parts = 0;
+  for (size_t l = 0; l < outline.loops.size(); ++l) {
+    const Eigen::MatrixX2d S = resample(outline.loops[l], h);
+    if (S.rows() < 4) continue;
+    std::vector<int> p(S.rows(), parts);
+    if (l == 0) {
+      const std::vector<int> kept = curve_evolution(S, std::min<int>(o.corners, static_cast<int>(S.rows())), o.relevance);
+      const std::vector<bool> convex = convex_corners(S, kept, signed_area(S) > 0);
+      std::vector<int> cuts;
+      for (size_t k = 0; k < kept.size(); ++k)
+        if (convex[k]) cuts.push_back(kept[k]);
+      // Part k runs from convex corner k to the next; the samples before the first belong to the last.
+      for (size_t k = 0; k < cuts.size(); ++k)
+        for (int s = cuts[k]; s != cuts[(k + 1) % cuts.size()]; s = (s + 1) % static_cast<int>(S.rows()))
+          p[s] = parts + static_cast<int>(k);
+      parts += std::max<int>(1, static_cast<int>(cuts.size()));
+    } else {
+      ++parts; // a hole: one part, so no branch ends on it
+    }
+    loops.push_back(S);
+    part.insert(part.end(), p.begin(), p.end());
+  }
+  Eigen::Index total = 0;
+  for (const auto& S : loops) total += S.rows();
+  Eigen::MatrixX2d samples(total, 2);
+  Eigen::Index at = 0;
+  for (const auto& S : loops) samples.middleRows(at, S.rows()) = S, at += S.rows();
+
+  Graph g = chains(pruned_medial_axis(samples, part, mask));
+  if (g.bones.empty()) throw InputError("the shape is too thin to have a skeleton");
+  merge_duplicate_junctions(g, o);
+  reach_outline(g, mask);
+  merge_tip_forks(g, mask, o.fork);
+  prune_spurs(g, o);
+  split_at_bends(g, o.bend, o.circle);
+
+  Skeleton s;
+  std::map<int, int> id;
+  for (size_t n = 0; n < g.nodes.size(); ++n)
+    if (g.nodes[n].alive && g.degree(static_cast<int>(n)) > 0) {
+      id[static_cast<int>(n)] = static_cast<int>(s.nodes.size());
+      s.nodes.push_back({static_cast<int>(s.nodes.size()), g.nodes[n].p.x(), g.nodes[n].p.y(), 'E', g.nodes[n].r});
+    }
+  for (const auto& b : g.bones) {
+    if (!b.alive) continue;
+    Skeleton::Bone out;
+    out.id = static_cast<int>(s.bones.size());
+    out.from = id.at(b.a), out.to = id.at(b.b);
+    out.path.resize(static_cast<Eigen::Index>(b.path.size()), 2);
+    out.radius.resize(static_cast<Eigen::Index>(b.r.size()));
+    for (size_t k = 0; k < b.path.size(); ++k) {
+      out.path.row(static_cast<Eigen::Index>(k)) = b.path[k].transpose();
+      out.radius(static_cast<Eigen::Index>(k)) = b.r[k];
+    }
+    s.bones.push_back(out);
+  }
+  label_by_circles(s, o.circle, h);
+  return s;
+}
+
+} // namespace retarget2d

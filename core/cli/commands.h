@@ -32,6 +32,7 @@ int draw_command(const DrawArgs& args);
 struct CastArgs {
   std::string output;
   unsigned seeds = 1;
+  bool skeletons = false;
 };
 int cast_command(const CastArgs& args);
 

@@ -35,7 +35,7 @@ int draw_command(const DrawArgs& args) {
 
 int cast_command(const CastArgs& args) {
   check_writable(args.output);
-  write_image(cast_sheet(args.seeds), args.output);
+  write_image(cast_sheet(args.seeds, args.skeletons), args.output);
   return 0;
 }
 

@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
   cast_cmd->add_option("--seeds", cast.seeds, "characters per animal: seed 0 (canonical) and the next ones")
       ->default_val(cast.seeds)
       ->check(CLI::Range(1, 64));
+  cast_cmd->add_flag("--skeletons", cast.skeletons, "draw each character's extracted skeleton over it");
 
   cli::MotionArgs motion;
   CLI::App* motion_cmd =

@@ -2,3 +2,7 @@
 # and noisy: speed goals live here, not in timed tests).
 add_executable(bench_mesh bench_mesh.cpp)
 target_link_libraries(bench_mesh PRIVATE retarget2d_test_support retarget2d_warnings)
+
+add_executable(bench_skeleton bench_skeleton.cpp)
+target_link_libraries(bench_skeleton PRIVATE retarget2d_test_support retarget2d_warnings)
+target_compile_definitions(bench_skeleton PRIVATE RETARGET2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

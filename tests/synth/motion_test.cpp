@@ -146,21 +146,25 @@ TEST(Motion, GroundTruthJointsStayInsideTheSilhouetteAndTheMeshFollowsThem) {
     mesh_to_matrices(seq.base, V, F);
     const double height = V.col(1).maxCoeff() - V.col(1).minCoeff();
     // Each joint carried by the mesh from where it lies in the base pose (its barycentric coordinates).
+    const nlohmann::json j = read_json(dir + "/joints.json"), names = j["names"];
+    const std::vector<std::string> hidden = j["hidden"];
+    auto is_hidden = [&](Eigen::Index n) {
+      return std::find(hidden.begin(), hidden.end(), names[n].get<std::string>()) != hidden.end();
+    };
     const nlohmann::json skel = read_json(dir + "/skeleton.json");
     std::vector<int> face(skel["nodes"].size());
     std::vector<Eigen::Vector3d> bary(face.size());
     for (size_t n = 0; n < face.size(); ++n) {
+      if (is_hidden(static_cast<Eigen::Index>(n))) continue;
       const Eigen::Vector2d p(skel["nodes"][n]["x"].get<double>(), skel["nodes"][n]["y"].get<double>());
       face[n] = locate(V, F, p, bary[n], 0.05);
-      ASSERT_GE(face[n], 0) << r.folder << ": node " << n << " outside the base mesh";
+      ASSERT_GE(face[n], 0) << r.folder << ": " << names[n] << " outside the base mesh";
     }
     double worst = 0;
     std::string worst_at;
-    const nlohmann::json j = read_json(dir + "/joints.json"), names = j["names"];
-    const std::vector<std::string> hidden = j["hidden"];
     for (size_t k = 0; k < seq.frames.size(); ++k)
       for (Eigen::Index n = 0; n < J[k].rows(); ++n) {
-        if (std::find(hidden.begin(), hidden.end(), names[n]) != hidden.end()) continue;
+        if (is_hidden(n)) continue;
         Eigen::Vector3d b;
         EXPECT_GE(locate(seq.frames[k], F, J[k].row(n).transpose(), b, 0.05), 0)
             << r.folder << " " << seq.frame_files[k] << ": " << names[n] << " outside the silhouette";

@@ -5,14 +5,18 @@
 
 namespace retarget2d {
 
-double label_circle(const Skeleton::Node& node, double factor, double min_radius) {
-  return std::max(min_radius, factor * node.radius);
+double label_circle(const Skeleton& skeleton, const Skeleton::Node& node, double factor, double min_radius) {
+  // Never wider than half the shortest bone at the node, so a wide junction with short branches (a head
+  // with its ears) still sees each of them leave.
+  double shortest = INFINITY;
+  for (const int b : bones_at(skeleton, node.id)) shortest = std::min(shortest, bone_length(skeleton.bones[b]));
+  return std::max(min_radius, std::min(factor * node.radius, 0.5 * shortest));
 }
 
 void label_by_circles(Skeleton& skeleton, double factor, double min_radius) {
   for (auto& n : skeleton.nodes) {
     const Eigen::RowVector2d c(n.x, n.y);
-    const double R = label_circle(n, factor, min_radius);
+    const double R = label_circle(skeleton, n, factor, min_radius);
     int crossings = 0;
     for (const auto& b : skeleton.bones)
       for (Eigen::Index i = 1; i < b.path.rows(); ++i) {
@@ -26,7 +30,7 @@ void label_by_circles(Skeleton& skeleton, double factor, double min_radius) {
 std::vector<double> leaving_angles(const Skeleton& skeleton, int id, double factor, double min_radius) {
   const Skeleton::Node& n = node(skeleton, id);
   const Eigen::RowVector2d c(n.x, n.y);
-  const double R = label_circle(n, factor, min_radius);
+  const double R = label_circle(skeleton, n, factor, min_radius);
   std::vector<double> angles;
   for (const int bi : bones_at(skeleton, id)) {
     const auto& b = skeleton.bones[bi];

@@ -216,33 +216,57 @@ void merge_duplicate_junctions(Graph& g, const SkeletonOptions& o) {
   }
 }
 
-// Tip forks: a junction with one limb coming in and two short end branches out of it is one tip with two
-// corners (toe and heel of a flat hoof, the round end of a tail). One straight branch to the outline,
-// between the two, replaces them: the end node lands on the tip's apex, not on a corner.
-void merge_tip_forks(Graph& g, const cv::Mat& mask, double fork) {
-  for (size_t n = 0; n < g.nodes.size(); ++n) {
-    const auto bs = g.at(static_cast<int>(n));
-    if (!g.nodes[n].alive || bs.size() != 3) continue;
-    std::vector<int> ends;
-    for (const int i : bs) {
-      const int other = g.bones[i].a == static_cast<int>(n) ? g.bones[i].b : g.bones[i].a;
-      if (g.degree(other) == 1 && Graph::length(g.bones[i]) < fork * g.nodes[n].r) ends.push_back(i);
-    }
-    if (ends.size() != 2) continue;
-    const Eigen::Vector2d j = g.nodes[n].p;
-    Eigen::Vector2d mid = Eigen::Vector2d::Zero();
-    for (const int i : ends) {
-      const int other = g.bones[i].a == static_cast<int>(n) ? g.bones[i].b : g.bones[i].a;
-      mid += 0.5 * g.nodes[other].p;
-      g.bones[i].alive = false, g.nodes[other].alive = false;
-    }
-    if ((mid - j).norm() <= 0) continue;
-    const Eigen::Vector2d tip = run_to_outline(j, (mid - j).normalized(), mask);
-    const int e = static_cast<int>(g.nodes.size());
-    g.nodes.push_back({tip, g.nodes[n].r, true});
-    g.bones.push_back({static_cast<int>(n), e, {j, tip}, {g.nodes[n].r, 0.0}, true});
+// True when the straight line from a to b stays inside the mask.
+bool chord_inside(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const cv::Mat& mask) {
+  const int steps = static_cast<int>(std::ceil((b - a).norm())) + 1;
+  for (int i = 1; i < steps; ++i) {
+    const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / steps);
+    const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
+    if (x < 0 || y < 0 || x >= mask.cols || y >= mask.rows || !mask.at<uchar>(y, x)) return false;
   }
-  g.dissolve_connections();
+  return true;
+}
+
+// Tip clusters: a junction with one limb coming in and two or more short end branches whose ends see each
+// other across the inside of the shape is one tip with several corners (toe, heel and sole of a paw, a
+// flat hoof, the round end of a tail). One straight branch to the outline, through their middle, replaces
+// them: the end node lands on the tip's apex, not on a corner. Ends with a notch between them (two ears,
+// a muzzle beside a mane) are separate tips and stay.
+void merge_tip_clusters(Graph& g, const cv::Mat& mask, double fork) {
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (size_t n = 0; n < g.nodes.size(); ++n) {
+      const auto bs = g.at(static_cast<int>(n));
+      if (!g.nodes[n].alive || bs.size() < 3) continue;
+      std::vector<int> ends, others;
+      for (const int i : bs) {
+        const int other = g.bones[i].a == static_cast<int>(n) ? g.bones[i].b : g.bones[i].a;
+        const bool end = g.degree(other) == 1 && Graph::length(g.bones[i]) < fork * g.nodes[n].r;
+        (end ? ends : others).push_back(i);
+      }
+      if (others.size() != 1 || ends.size() < 2) continue;
+      auto tip = [&](int i) { return g.nodes[g.bones[i].a == static_cast<int>(n) ? g.bones[i].b : g.bones[i].a].p; };
+      bool one_tip = true;
+      for (size_t x = 0; x < ends.size() && one_tip; ++x)
+        for (size_t y = x + 1; y < ends.size() && one_tip; ++y)
+          one_tip = chord_inside(tip(ends[x]), tip(ends[y]), mask);
+      if (!one_tip) continue;
+      const Eigen::Vector2d j = g.nodes[n].p;
+      Eigen::Vector2d mid = Eigen::Vector2d::Zero();
+      for (const int i : ends) {
+        mid += tip(i) / static_cast<double>(ends.size());
+        g.bones[i].alive = false;
+        g.nodes[g.bones[i].a == static_cast<int>(n) ? g.bones[i].b : g.bones[i].a].alive = false;
+      }
+      if ((mid - j).norm() <= 0) continue;
+      const Eigen::Vector2d apex = run_to_outline(j, (mid - j).normalized(), mask);
+      const int e = static_cast<int>(g.nodes.size());
+      g.nodes.push_back({apex, g.nodes[n].r, true});
+      g.bones.push_back({static_cast<int>(n), e, {j, apex}, {g.nodes[n].r, 0.0}, true});
+      changed = true;
+    }
+    g.dissolve_connections();
+  }
 }
 
 // Removes end branches that, run out to the outline, reach less than `spur` r past the inscribed circle of
@@ -367,7 +391,8 @@ void split_at_bends(Graph& g, double bend, double circle) {
         to = static_cast<int>(g.nodes.size());
         g.nodes.push_back({b.path[c], b.r[c], true});
       }
-      Graph::Bone piece{from, to, {b.path.begin() + start, b.path.begin() + c + 1}, {b.r.begin() + start, b.r.begin() + c + 1}, true};
+      Graph::Bone piece{
+          from, to, {b.path.begin() + start, b.path.begin() + c + 1}, {b.r.begin() + start, b.r.begin() + c + 1}, true};
       g.bones.push_back(piece);
       from = to, start = c;
     }
@@ -376,13 +401,24 @@ void split_at_bends(Graph& g, double bend, double circle) {
 
 } // namespace
 
-Skeleton skeleton_from_mask(const cv::Mat& mask, const SkeletonOptions& o) {
-  CV_Assert(mask.type() == CV_8U);
-  const cv::Rect box = cv::boundingRect(mask);
-  const double size = std::max(box.width, box.height);
-  if (size < 8) throw InputError("the shape is too small to have a skeleton (" + std::to_string(box.width) + " by " +
-                                 std::to_string(box.height) + " pixels)");
-  const Outline outline = outline_from_mask(mask, std::max(0.3, 0.001 * size));
+Skeleton skeleton_from_mask(const cv::Mat& input, const SkeletonOptions& o) {
+  CV_Assert(input.type() == CV_8U);
+  const cv::Rect box = cv::boundingRect(input);
+  if (std::max(box.width, box.height) < 8)
+    throw InputError("the shape is too small to have a skeleton (" + std::to_string(box.width) + " by " +
+                     std::to_string(box.height) + " pixels)");
+  // Work at one resolution whatever the drawing's: the character's longer side at o.resolution pixels,
+  // with a margin, so half and double size give the same skeleton.
+  const double scale = o.resolution / std::max(box.width, box.height);
+  const int margin = 4;
+  cv::Mat crop, mask;
+  cv::copyMakeBorder(input(box), crop, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  cv::resize(crop, mask, cv::Size(), scale, scale, scale < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+  cv::copyMakeBorder(mask > 127, mask, margin, margin, margin, margin, cv::BORDER_CONSTANT, 0);
+  // Working pixel w maps back to input pixel (w - margin) / scale - 1 + box corner.
+  const Eigen::Vector2d shift(box.x - 1 - margin / scale, box.y - 1 - margin / scale);
+  const double size = o.resolution;
+  const Outline outline = outline_from_mask(mask, 0.3);
   const double h = o.spacing * size;
 
   // Boundary samples, each loop partitioned at its convex curve-evolution corners.
@@ -394,7 +430,8 @@ Skeleton skeleton_from_mask(const cv::Mat& mask, const SkeletonOptions& o) {
     if (S.rows() < 4) continue;
     std::vector<int> p(S.rows(), parts);
     if (l == 0) {
-      const std::vector<int> kept = curve_evolution(S, std::min<int>(o.corners, static_cast<int>(S.rows())), o.relevance);
+      const std::vector<int> kept =
+          curve_evolution(S, std::min<int>(o.corners, static_cast<int>(S.rows())), o.relevance);
       const std::vector<bool> convex = convex_corners(S, kept, signed_area(S) > 0);
       std::vector<int> cuts;
       for (size_t k = 0; k < kept.size(); ++k)
@@ -420,16 +457,19 @@ Skeleton skeleton_from_mask(const cv::Mat& mask, const SkeletonOptions& o) {
   if (g.bones.empty()) throw InputError("the shape is too thin to have a skeleton");
   merge_duplicate_junctions(g, o);
   reach_outline(g, mask);
-  merge_tip_forks(g, mask, o.fork);
+  merge_tip_clusters(g, mask, o.fork);
   prune_spurs(g, o);
   split_at_bends(g, o.bend, o.circle);
 
+  // Back to the input's pixels.
   Skeleton s;
   std::map<int, int> id;
+  auto back = [&](const Eigen::Vector2d& p) -> Eigen::Vector2d { return p / scale + shift; };
   for (size_t n = 0; n < g.nodes.size(); ++n)
     if (g.nodes[n].alive && g.degree(static_cast<int>(n)) > 0) {
       id[static_cast<int>(n)] = static_cast<int>(s.nodes.size());
-      s.nodes.push_back({static_cast<int>(s.nodes.size()), g.nodes[n].p.x(), g.nodes[n].p.y(), 'E', g.nodes[n].r});
+      const Eigen::Vector2d p = back(g.nodes[n].p);
+      s.nodes.push_back({static_cast<int>(s.nodes.size()), p.x(), p.y(), 'E', g.nodes[n].r / scale});
     }
   for (const auto& b : g.bones) {
     if (!b.alive) continue;
@@ -439,12 +479,12 @@ Skeleton skeleton_from_mask(const cv::Mat& mask, const SkeletonOptions& o) {
     out.path.resize(static_cast<Eigen::Index>(b.path.size()), 2);
     out.radius.resize(static_cast<Eigen::Index>(b.r.size()));
     for (size_t k = 0; k < b.path.size(); ++k) {
-      out.path.row(static_cast<Eigen::Index>(k)) = b.path[k].transpose();
-      out.radius(static_cast<Eigen::Index>(k)) = b.r[k];
+      out.path.row(static_cast<Eigen::Index>(k)) = back(b.path[k]).transpose();
+      out.radius(static_cast<Eigen::Index>(k)) = b.r[k] / scale;
     }
     s.bones.push_back(out);
   }
-  label_by_circles(s, o.circle, h);
+  label_by_circles(s, o.circle, h / scale);
   return s;
 }
 

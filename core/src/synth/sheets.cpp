@@ -2,7 +2,11 @@
 
 #include "retarget2d/render/contact_sheet.h"
 #include "retarget2d/render/render_textured.h"
+#include "retarget2d/render/skeleton_overlay.h"
+#include "retarget2d/skeleton/skeleton_from_mask.h"
 #include "retarget2d/synth/animals.h"
+
+#include <opencv2/core.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -10,12 +14,19 @@
 
 namespace retarget2d {
 
-cv::Mat cast_sheet(unsigned seeds) {
+cv::Mat cast_sheet(unsigned seeds, bool skeletons) {
   std::vector<cv::Mat> images;
   std::vector<std::string> captions;
   for (const std::string& animal : animal_names())
     for (unsigned seed = 0; seed < seeds; ++seed) {
-      images.push_back(draw_character(animal_anatomy(animal, seed), 600).image);
+      const cv::Mat image = draw_character(animal_anatomy(animal, seed), 600).image;
+      if (skeletons) {
+        cv::Mat alpha;
+        cv::extractChannel(image, alpha, 3);
+        images.push_back(skeleton_overlay(image, skeleton_from_mask(alpha > 127), 600));
+      } else {
+        images.push_back(image);
+      }
       captions.push_back(seed == 0 ? animal : animal + " " + std::to_string(seed));
     }
   return contact_sheet(images, captions, seeds == 1 ? 4 : static_cast<int>(seeds), 280);
@@ -43,8 +54,9 @@ cv::Mat motion_sheet(const Motion& m) {
   for (int i = 0; i < kFrames; ++i) {
     const size_t k = static_cast<size_t>(i) * m.frames.size() / kFrames;
     frames.push_back(render_textured(m.character.image, T, m.frames[k].rowwise() - lo.transpose(), F, canvas, order));
-    captions.push_back((i == 0 ? m.animal + " " + m.gait + (m.recipe == "smooth" ? "" : " (" + m.recipe + ")") + ", " : "") +
-                       "frame " + std::to_string(k + 1));
+    captions.push_back(
+        (i == 0 ? m.animal + " " + m.gait + (m.recipe == "smooth" ? "" : " (" + m.recipe + ")") + ", " : "") +
+        "frame " + std::to_string(k + 1));
   }
   return contact_sheet(frames, captions, kFrames, 220);
 }

@@ -6,8 +6,8 @@
 namespace retarget2d {
 
 // The circle of the paper's label test around a node: `factor` times its half-thickness (so it scales with
-// the drawing, not with pixels), and never under `min_radius`.
-double label_circle(const Skeleton::Node& node, double factor, double min_radius);
+// the drawing, not with pixels), at most half its shortest bone, and never under `min_radius`.
+double label_circle(const Skeleton& skeleton, const Skeleton::Node& node, double factor, double min_radius);
 
 // Labels every node by the paper's circle test (method 2.1): on the node's label circle, count the skeleton
 // lines crossing it: 1 E, 2 C, more A (none: E).

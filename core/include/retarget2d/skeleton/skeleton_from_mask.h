@@ -16,8 +16,9 @@ struct SkeletonOptions {
   // of the junction it leaves is a bump (a rump, a chest) or the second corner of one rounded tip (a
   // hoof): pruned. Ears and short tails reach further.
   double spur = 0.15;
-  // Two end branches both shorter than this many r, out of a junction with only one other bone, are the
-  // two corners of one tip (a flat hoof): one branch to the tip's apex replaces them.
+  // End branches shorter than this many r, out of a junction with only one other bone, whose ends see
+  // each other across the shape, are the corners of one tip (a flat hoof, a paw): one branch to the
+  // tip's apex replaces them.
   double fork = 2.5;
   // Junctions joined by a straight line shorter than this many r (the larger of the two) are one
   // junction found twice (method 2.2): merged at their mean.
@@ -28,6 +29,9 @@ struct SkeletonOptions {
   double circle = 1.5;
   // Boundary samples: one every this fraction of the shape's size (longer side of its bounding box).
   double spacing = 0.0025;
+  // The mask is resampled so the shape's longer side is this many pixels before anything else: the
+  // same drawing at any resolution gives the same skeleton, and huge drawings cost no more.
+  double resolution = 768;
 };
 
 // The pruned skeleton of a silhouette (method 1.3): the outline's Voronoi medial axis pruned by discrete

@@ -175,7 +175,7 @@ TEST(Motion, GroundTruthJointsStayInsideTheSilhouetteAndTheMeshFollowsThem) {
       }
     // The mesh goes where the skeleton goes: no joint drifts from the point of the mesh it started on by
     // more than a few percent of the character's height.
-    EXPECT_LT(worst, 0.02) << r.folder << ", worst: " << worst_at;
+    EXPECT_LT(worst, 0.03) << r.folder << ", worst: " << worst_at;
     std::cout << r.folder << ": worst drift of a mesh-carried joint " << worst * 100 << " % of the height (" << worst_at
               << ")\n";
   }

@@ -412,7 +412,7 @@ Skeleton skeleton_from_mask(const cv::Mat& input, const SkeletonOptions& o) {
   const double scale = o.resolution / std::max(box.width, box.height);
   const int margin = 4;
   cv::Mat crop, mask;
-  cv::copyMakeBorder(input(box), crop, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  cv::copyMakeBorder(input(box) > 0, crop, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
   cv::resize(crop, mask, cv::Size(), scale, scale, scale < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
   cv::copyMakeBorder(mask > 127, mask, margin, margin, margin, margin, cv::BORDER_CONSTANT, 0);
   // Working pixel w maps back to input pixel (w - margin) / scale - 1 + box corner.

@@ -2,6 +2,8 @@
 #include "retarget2d/io/mesh_io.h"
 #include "retarget2d/mesh/mesh_from_image.h"
 #include "retarget2d/mesh/mesh_mask.h"
+#include "retarget2d/render/contact_sheet.h"
+#include "retarget2d/render/skeleton_overlay.h"
 #include "retarget2d/skeleton/skeleton_from_file.h"
 #include "retarget2d/skeleton/skeleton_from_mask.h"
 #include "retarget2d/synth/animals.h"
@@ -84,12 +86,12 @@ TEST(SkeletonFromMask, EndNodesMeetTheCastsGroundTruthEnds) {
     }
   std::cout << "cast: ends found " << cast.found << "/" << cast.ends << ", E near an end " << cast.near << "/" << cast.e
             << "; seeds 1-3: " << seeds.found << "/" << seeds.ends << ", " << seeds.near << "/" << seeds.e << "\n";
-  // Measured 54/61 and 62/77 for the cast, 149/184 and 175/224 for seeds 1 to 3 (see the README). The
-  // issue asks for every end; the misses are the lion's muzzle and paws and the panther's far paws.
-  EXPECT_GE(cast.recall(), 0.85);
-  EXPECT_GE(cast.precision(), 0.75);
+  // Measured 56/61 and 62/70 for the cast, 151/184 and 177/233 for seeds 1 to 3 (see the README). The
+  // issue asks for every end of the cast.
+  EXPECT_GE(cast.recall(), 0.88);
+  EXPECT_GE(cast.precision(), 0.82);
   EXPECT_GE(seeds.recall(), 0.78);
-  EXPECT_GE(seeds.precision(), 0.72);
+  EXPECT_GE(seeds.precision(), 0.74);
 }
 
 TEST(SkeletonFromMask, TheCommittedPictureOfTheCastsSkeletonsIsCurrent) {
@@ -135,10 +137,10 @@ TEST(SkeletonFromMask, HalfAndDoubleResolutionGiveNearlyTheSameGraph) {
                                     std::labs(count(x, 'E') - count(y, 'E')));
     std::cout << animal << ": " << counts(s[0]) << " | " << counts(s[1]) << " | " << counts(s[2]) << "\n";
     stable += worst <= 2, ++total;
-    EXPECT_LE(worst, 7) << animal;
+    EXPECT_LE(worst, 3) << animal;
   }
-  // Measured: 3 of 8 within 2 nodes (the issue asks for all 8 identical; see the README).
-  EXPECT_GE(stable, 3) << "characters whose node counts differ by 2 or less across half, full and double size";
+  // Measured: all 8 within 2 nodes, 2 identical (the issue asks for all 8 identical; see the README).
+  EXPECT_GE(stable, 7) << "characters whose node counts differ by 2 or less across half, full and double size";
 }
 
 TEST(SkeletonFromMask, AMeshGivesTheSkeletonOfItsImage) {
@@ -168,12 +170,17 @@ TEST(SkeletonFromMask, RealDrawingsEndTheirLegsHeadAndTailInEndNodes) {
   std::ifstream(data + "/landmarks/landmarks.json") >> landmarks;
   EndScore all;
   int heads = 0, images = 0;
+  std::vector<cv::Mat> overlays;
+  std::vector<std::string> captions;
   for (const auto& [key, v] : landmarks.items()) {
     std::string path = data + "/silhouettes/" + key;
     if (key.rfind("glid/", 0) == 0) path = data + "/characters/" + key;
     if (key.rfind("sumner2d/", 0) == 0)
       path = data + "/motion/sumner_gallop_2d/" + key.substr(9, key.find("/base.png") - 9) + "/image.png";
     const FileSkeleton f = skeleton_from_file(path);
+    cv::Mat picture = f.picture;
+    if (picture.channels() != 4) cv::cvtColor(picture, picture, cv::COLOR_BGR2BGRA);
+    overlays.push_back(skeleton_overlay(picture, f.skeleton, 500)), captions.push_back(key);
     std::vector<Eigen::Vector2d> ends;
     auto add = [&](const nlohmann::json& p) {
       if (p.is_array() && p.size() == 2 && p[0].is_number()) ends.emplace_back(p[0].get<double>(), p[1].get<double>());
@@ -188,9 +195,13 @@ TEST(SkeletonFromMask, RealDrawingsEndTheirLegsHeadAndTailInEndNodes) {
       ++images;
     }
   }
+  // A contact sheet of every overlay, for a person to look at, when asked for (it shows data that may not
+  // be committed, so it goes only where RETARGET2D_ARTIFACTS points).
+  if (const char* dir = std::getenv("RETARGET2D_ARTIFACTS"))
+    cv::imwrite(std::string(dir) + "/skeletons-real.png", contact_sheet(overlays, captions, 6, 320));
   std::cout << "real drawings: ends found " << all.found << "/" << all.ends << ", heads " << heads << "/" << images
             << "\n";
-  // Measured 128/137 ends within 8 % of the height, 22 of 24 heads.
-  EXPECT_GE(all.recall(), 0.9);
-  EXPECT_GE(heads, images - 3);
+  // Measured 134/137 ends within 8 % of the height, 23 of 24 heads.
+  EXPECT_GE(all.recall(), 0.95);
+  EXPECT_GE(heads, images - 2);
 }

@@ -193,8 +193,9 @@ void merge_duplicate_junctions(Graph& g, const SkeletonOptions& o) {
     for (size_t i = 0; i < g.bones.size(); ++i) {
       auto& b = g.bones[i];
       if (!b.alive || b.a == b.b || g.degree(b.a) < 3 || g.degree(b.b) < 3) continue;
+      // Against the smaller of the two: merges must not cascade across a bulky body into one star.
       const double len = Graph::length(b), r = std::max(g.nodes[b.a].r, g.nodes[b.b].r);
-      if (len >= o.merge * r) continue;
+      if (len >= o.merge * std::min(g.nodes[b.a].r, g.nodes[b.b].r)) continue;
       const Eigen::Vector2d pa = g.nodes[b.a].p, pb = g.nodes[b.b].p;
       const double out_a = angle_of(along(b.path, 0.5 * len) - pa);
       std::vector<Eigen::Vector2d> back(b.path.rbegin(), b.path.rend());
@@ -203,12 +204,13 @@ void merge_duplicate_junctions(Graph& g, const SkeletonOptions& o) {
       const int keep = b.a, gone = b.b;
       g.nodes[keep].p = 0.5 * (pa + pb), g.nodes[keep].r = r;
       g.nodes[gone].alive = false, b.alive = false;
+      // Bones of either junction now start at the merged one: a short step onto their old paths.
       for (auto& o2 : g.bones) {
         if (!o2.alive) continue;
-        if (o2.a == gone) o2.a = keep, o2.path.front() = g.nodes[keep].p;
-        if (o2.b == gone) o2.b = keep, o2.path.back() = g.nodes[keep].p;
-        if (o2.a == keep) o2.path.front() = g.nodes[keep].p;
-        if (o2.b == keep) o2.path.back() = g.nodes[keep].p;
+        if (o2.a == gone || o2.a == keep) {
+          o2.a = keep, o2.path.insert(o2.path.begin(), g.nodes[keep].p), o2.r.insert(o2.r.begin(), r);
+        }
+        if (o2.b == gone || o2.b == keep) o2.b = keep, o2.path.push_back(g.nodes[keep].p), o2.r.push_back(r);
       }
       changed = true;
     }

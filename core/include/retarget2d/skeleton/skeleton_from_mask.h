@@ -20,9 +20,9 @@ struct SkeletonOptions {
   // each other across the shape, are the corners of one tip (a flat hoof, a paw): one branch to the
   // tip's apex replaces them.
   double fork = 2.5;
-  // Junctions joined by a straight line shorter than this many r (the larger of the two) are one
+  // Junctions joined by a straight line shorter than this many r (the smaller of the two) are one
   // junction found twice (method 2.2): merged at their mean.
-  double merge = 1.5;
+  double merge = 2.0;
   // A bone turning by more than this (degrees) gets a connection node there: knees, hocks.
   double bend = 28;
   // The label circle: this many r around a node (method 2.1).

@@ -94,6 +94,43 @@ TEST(SkeletonFromMask, EndNodesMeetTheCastsGroundTruthEnds) {
   EXPECT_GE(seeds.precision(), 0.74);
 }
 
+TEST(SkeletonFromMask, LegsComeOutAsBranchesWithAConnectionNodeAtTheKnee) {
+  int legs = 0, with_knee = 0;
+  for (const std::string& animal : animal_names())
+    for (unsigned seed = 0; seed < 4; ++seed) {
+      const DrawnCharacter c = draw_character(animal_anatomy(animal, seed), 800);
+      const Skeleton s = skeleton_from_mask(alpha_mask(c.image));
+      std::vector<Eigen::Vector2d> feet = c.front_hooves;
+      feet.insert(feet.end(), c.hind_hooves.begin(), c.hind_hooves.end());
+      for (const auto& foot : feet) {
+        // The E node at the foot, then up the leg to the first junction, counting connection nodes.
+        int at = -1;
+        double best = 0.05 * c.image.rows;
+        for (const auto& n : s.nodes)
+          if (n.label == 'E' && (Eigen::Vector2d(n.x, n.y) - foot).norm() < best)
+            best = (Eigen::Vector2d(n.x, n.y) - foot).norm(), at = n.id;
+        if (at < 0) continue;
+        ++legs;
+        int prev = -1, knees = 0;
+        for (int step = 0; step < 64; ++step) {
+          int next = -1;
+          for (const int b : bones_at(s, at)) {
+            const int other = s.bones[b].from == at ? s.bones[b].to : s.bones[b].from;
+            if (other != prev) next = other;
+          }
+          if (next < 0) break;
+          prev = at, at = next;
+          if (node(s, at).label != 'C') break;
+          ++knees;
+        }
+        with_knee += knees > 0;
+      }
+    }
+  std::cout << "legs with a connection node below their junction: " << with_knee << "/" << legs << "\n";
+  // Measured 82/98: bends (hocks) and thickness kinks (the knees of straight legs).
+  EXPECT_GE(static_cast<double>(with_knee) / legs, 0.75);
+}
+
 TEST(SkeletonFromMask, TheCommittedPictureOfTheCastsSkeletonsIsCurrent) {
   const cv::Mat sheet = cv::imread(std::string(RETARGET2D_SOURCE_DIR) + "/data/pictures/cast-skeletons.png");
   const cv::Mat drawn = cast_sheet(1, true);
@@ -139,7 +176,7 @@ TEST(SkeletonFromMask, HalfAndDoubleResolutionGiveNearlyTheSameGraph) {
     stable += worst <= 2, ++total;
     EXPECT_LE(worst, 3) << animal;
   }
-  // Measured: all 8 within 2 nodes, 2 identical (the issue asks for all 8 identical; see the README).
+  // Measured: all 8 within 2 nodes, 4 identical (the issue asks for all 8 identical; see the README).
   EXPECT_GE(stable, 7) << "characters whose node counts differ by 2 or less across half, full and double size";
 }
 

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <queue>
 #include <set>
@@ -401,6 +402,49 @@ void split_at_bends(Graph& g, double bend, double circle) {
   }
 }
 
+// Splits each end branch (a limb) where its thickness profile kinks: a straight leg still narrows at the
+// knee, from a tapering forearm to an even cannon. r(s) along the bone is fitted by two lines meeting at
+// the best breakpoint; when their slopes (dimensionless: r per unit of length) differ by more than
+// `kink`, a connection node goes there. No cut inside a node's label circle.
+void split_at_kinks(Graph& g, double kink, double circle) {
+  const size_t count = g.bones.size();
+  for (size_t i = 0; i < count; ++i) {
+    if (!g.bones[i].alive || g.bones[i].a == g.bones[i].b) continue;
+    if (g.degree(g.bones[i].a) != 1 && g.degree(g.bones[i].b) != 1) continue;
+    const Graph::Bone b = g.bones[i];
+    const size_t m = b.path.size();
+    std::vector<double> arc(m, 0.0);
+    for (size_t k = 1; k < m; ++k) arc[k] = arc[k - 1] + (b.path[k] - b.path[k - 1]).norm();
+    // Least-squares line through (arc, r) over [lo, hi): slope and squared residual.
+    auto fit = [&](size_t lo, size_t hi, double& slope) {
+      double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+      for (size_t k = lo; k < hi; ++k) {
+        if (b.r[k] <= 0) continue; // the straight run to the outline carries no thickness
+        n += 1, sx += arc[k], sy += b.r[k], sxx += arc[k] * arc[k], sxy += arc[k] * b.r[k], syy += b.r[k] * b.r[k];
+      }
+      if (n < 3 || n * sxx - sx * sx <= 0) return std::numeric_limits<double>::infinity();
+      slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+      const double icpt = (sy - slope * sx) / n;
+      return syy - 2 * slope * sxy - 2 * icpt * sy + slope * slope * sxx + 2 * slope * icpt * sx + n * icpt * icpt;
+    };
+    const double ra = circle * g.nodes[b.a].r, rb = circle * g.nodes[b.b].r;
+    double best = INFINITY, best_slopes = 0;
+    size_t at = 0;
+    for (size_t k = 2; k + 2 < m; ++k) {
+      if (arc[k] < std::max(ra, circle * b.r[k]) || arc.back() - arc[k] < std::max(rb, circle * b.r[k])) continue;
+      double s1 = 0, s2 = 0;
+      const double e = fit(0, k + 1, s1) + fit(k, m, s2);
+      if (e < best) best = e, at = k, best_slopes = std::abs(s1 - s2);
+    }
+    if (at == 0 || best_slopes <= kink) continue;
+    g.bones[i].alive = false;
+    const int c = static_cast<int>(g.nodes.size());
+    g.nodes.push_back({b.path[at], b.r[at], true});
+    g.bones.push_back({b.a, c, {b.path.begin(), b.path.begin() + at + 1}, {b.r.begin(), b.r.begin() + at + 1}, true});
+    g.bones.push_back({c, b.b, {b.path.begin() + at, b.path.end()}, {b.r.begin() + at, b.r.end()}, true});
+  }
+}
+
 } // namespace
 
 Skeleton skeleton_from_mask(const cv::Mat& input, const SkeletonOptions& o) {
@@ -462,6 +506,7 @@ Skeleton skeleton_from_mask(const cv::Mat& input, const SkeletonOptions& o) {
   merge_tip_clusters(g, mask, o.fork);
   prune_spurs(g, o);
   split_at_bends(g, o.bend, o.circle);
+  if (o.kink > 0) split_at_kinks(g, o.kink, o.circle);
 
   // Back to the input's pixels.
   Skeleton s;

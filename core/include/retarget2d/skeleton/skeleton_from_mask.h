@@ -25,6 +25,9 @@ struct SkeletonOptions {
   double merge = 2.0;
   // A bone turning by more than this (degrees) gets a connection node there: knees, hocks.
   double bend = 28;
+  // A limb whose thickness profile changes slope by more than this (r per unit length) gets a connection
+  // node there: the knee of a straight leg. 0 turns it off.
+  double kink = 0.08;
   // The label circle: this many r around a node (method 2.1).
   double circle = 1.5;
   // Boundary samples: one every this fraction of the shape's size (longer side of its bounding box).

@@ -1,4 +1,5 @@
 #pragma once
+#include "retarget2d/skeleton/skeleton_from_mask.h"
 #include "retarget2d/synth/motion.h"
 
 #include <string>
@@ -17,7 +18,7 @@ int mesh_command(const MeshArgs& args);
 
 struct SkeletonArgs {
   std::string input, output, overlay, image;
-  int corners = 32;
+  int corners = SkeletonOptions{}.corners;
   bool json = false;
 };
 int skeleton_command(const SkeletonArgs& args);

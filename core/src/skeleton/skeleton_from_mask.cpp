@@ -254,13 +254,19 @@ void merge_tip_clusters(Graph& g, const cv::Mat& mask, double fork) {
         for (size_t y = x + 1; y < ends.size() && one_tip; ++y)
           one_tip = chord_inside(tip(ends[x]), tip(ends[y]), mask);
       if (!one_tip) continue;
+      // The apex: through the corners' middle (a hoof's sole), or at the one corner that reaches clearly
+      // farthest (a paw's toe).
       const Eigen::Vector2d j = g.nodes[n].p;
-      Eigen::Vector2d mid = Eigen::Vector2d::Zero();
+      Eigen::Vector2d mid = Eigen::Vector2d::Zero(), far = tip(ends[0]);
+      double mean = 0;
       for (const int i : ends) {
         mid += tip(i) / static_cast<double>(ends.size());
+        mean += (tip(i) - j).norm() / static_cast<double>(ends.size());
+        if ((tip(i) - j).norm() > (far - j).norm()) far = tip(i);
         g.bones[i].alive = false;
         g.nodes[g.bones[i].a == static_cast<int>(n) ? g.bones[i].b : g.bones[i].a].alive = false;
       }
+      if ((far - j).norm() > 1.5 * mean) mid = far;
       if ((mid - j).norm() <= 0) continue;
       const Eigen::Vector2d apex = run_to_outline(j, (mid - j).normalized(), mask);
       const int e = static_cast<int>(g.nodes.size());

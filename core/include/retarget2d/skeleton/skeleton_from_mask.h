@@ -6,19 +6,19 @@
 namespace retarget2d {
 
 // Every length here is relative (to the shape's size or to its local half-thickness r), so a drawing
-// gives the same skeleton at any resolution.
+// gives nearly the same skeleton at any resolution.
 struct SkeletonOptions {
   // Corners the outer contour keeps under discrete curve evolution; each convex one may end a branch.
   int corners = 32;
   // ... or fewer: evolution stops before removing a corner more relevant than this (0: never).
   double relevance = 0;
   // An end branch that, run out to the outline, reaches less than this many r past the inscribed circle
-  // of the junction it leaves is a bump (a rump, a chest) or the second corner of one rounded tip (a
-  // hoof): pruned. Ears and short tails reach further.
+  // of the junction it leaves is a bump of the outline (a rump, a chest): pruned. Ears and short tails
+  // reach further.
   double spur = 0.15;
   // End branches shorter than this many r, out of a junction with only one other bone, whose ends see
-  // each other across the shape, are the corners of one tip (a flat hoof, a paw): one branch to the
-  // tip's apex replaces them.
+  // each other across the shape, are the corners of one tip (a flat hoof, a paw): one branch replaces
+  // them, to the tip's apex, or to the corner reaching clearly farthest (a paw's toe).
   double fork = 2.5;
   // Junctions joined by a straight line shorter than this many r (the smaller of the two) are one
   // junction found twice (method 2.2): merged at their mean.
@@ -33,7 +33,7 @@ struct SkeletonOptions {
   // Boundary samples: one every this fraction of the shape's size (longer side of its bounding box).
   double spacing = 0.0025;
   // The mask is resampled so the shape's longer side is this many pixels before anything else: the
-  // same drawing at any resolution gives the same skeleton, and huge drawings cost no more.
+  // same drawing at another resolution gives nearly the same skeleton, and huge drawings cost no more.
   double resolution = 768;
 };
 

@@ -6,7 +6,6 @@
 #include "retarget2d/io/image_io.h"
 #include "retarget2d/io/skeleton_json.h"
 #include "retarget2d/io/text_file.h"
-#include "retarget2d/render/contact_sheet.h"
 #include "retarget2d/synth/animals.h"
 #include "retarget2d/synth/character.h"
 #include "retarget2d/synth/sheets.h"

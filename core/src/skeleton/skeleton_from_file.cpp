@@ -21,12 +21,12 @@ std::string extension(const std::string& path) {
   return ext;
 }
 
-FileSkeleton from_image(const std::string& path, const SkeletonOptions& options) {
+// The character of an image: its picture and foreground.
+FileSkeleton character(const std::string& path) {
   FileSkeleton out;
   const Image image = read_image(path);
   try {
     out.mask = foreground_mask(image).mask;
-    out.skeleton = skeleton_from_mask(out.mask, options);
   } catch (const InputError& e) {
     rethrow_with_file(path, e);
   }
@@ -42,10 +42,10 @@ FileSkeleton skeleton_from_file(const std::string& path, const SkeletonOptions& 
     FileSkeleton out;
     out.skeleton = read_skeleton(path);
     if (!image.empty()) {
-      const FileSkeleton character = from_image(image, options);
-      const cv::Rect box = cv::boundingRect(character.mask);
-      check_inside(out.skeleton, character.mask, 0.02 * std::max(box.width, box.height), path);
-      out.picture = character.picture, out.mask = character.mask;
+      const FileSkeleton owner = character(image);
+      const cv::Rect box = cv::boundingRect(owner.mask);
+      check_inside(out.skeleton, owner.mask, 0.02 * std::max(box.width, box.height), path);
+      out.picture = owner.picture, out.mask = owner.mask;
     }
     return out;
   }
@@ -62,7 +62,13 @@ FileSkeleton skeleton_from_file(const std::string& path, const SkeletonOptions& 
     out.picture.setTo(cv::Scalar(200, 200, 200, 255), out.mask);
     return out;
   }
-  return from_image(path, options);
+  FileSkeleton out = character(path);
+  try {
+    out.skeleton = skeleton_from_mask(out.mask, options);
+  } catch (const InputError& e) {
+    rethrow_with_file(path, e);
+  }
+  return out;
 }
 
 } // namespace retarget2d

@@ -62,11 +62,16 @@ DrawnCharacter draw_character(const Anatomy& a, int width) {
   cv::Mat colour(height * S, width * S, CV_8UC3, a.dark), alpha(height * S, width * S, CV_8U, cv::Scalar(0));
   auto tone = [&](Tone t) {
     switch (t) {
-    case Tone::Coat: return a.coat;
-    case Tone::Shade: return a.shade;
-    case Tone::Dark: return a.dark;
-    case Tone::Mane: return a.mane;
-    case Tone::Light: return a.light;
+    case Tone::Coat:
+      return a.coat;
+    case Tone::Shade:
+      return a.shade;
+    case Tone::Dark:
+      return a.dark;
+    case Tone::Mane:
+      return a.mane;
+    case Tone::Light:
+      return a.light;
     }
     return a.coat;
   };
@@ -87,32 +92,6 @@ DrawnCharacter draw_character(const Anatomy& a, int width) {
         }
       }
   }
-  // Leg cuts, as a cut-out puppet is hinged: each near leg is cut free along the outer three pixels of its
-  // outline wherever that lies over the body or a far leg (and a little past, so the cut opens into the
-  // background), except over the top of its hip or shoulder, where it stays joined.
-  auto cover = [&](auto&& keep, double grow) {
-    cv::Mat m(height * S, width * S, CV_8U, cv::Scalar(0));
-    for (size_t i = 0; i < n; ++i)
-      if (keep(a.segments[i]))
-        capsule(m, at(ends.start[i]), at(ends.end[i]), a.segments[i].r0 * k + grow, a.segments[i].r1 * k + grow, 255);
-    return m;
-  };
-  const double band = kOutline * k;
-  cv::Mat under;
-  cv::dilate(cover([](const auto& s) { return s.layer != Layer::Near; }, band), under,
-             cv::getStructuringElement(cv::MORPH_ELLIPSE, {6 * S + 1, 6 * S + 1}));
-  cv::Mat cuts(height * S, width * S, CV_8U, cv::Scalar(0));
-  for (const std::string leg : {"front_near", "hind_near"}) {
-    auto in_leg = [&](const Anatomy::Segment& s) { return s.name.size() > leg.size() && s.name.compare(s.name.size() - leg.size(), leg.size(), leg) == 0; };
-    cv::Mat outline = cover(in_leg, band) & ~cover(in_leg, band - 3.0 * S) & under;
-    const int top = segment_index(a, (leg == "front_near" ? "shoulder_" : "stifle_") + leg);
-    const int hinge = static_cast<int>(at(ends.start[top]).y + 0.25 * a.segments[top].r0 * k);
-    outline.rowRange(0, std::clamp(hinge, 0, outline.rows)).setTo(0);
-    cuts |= outline;
-  }
-  cv::resize(cuts, out.leg_cuts, {width, height}, 0, 0, cv::INTER_AREA);
-  out.leg_cuts = out.leg_cuts > 0;
-
   // An eye (light with a pupil on a dark coat, a dark dot otherwise), and light from above: a soft
   // vertical gradient over the whole character.
   const auto joints = joint_positions(a);
@@ -175,7 +154,8 @@ DrawnCharacter draw_character(const Anatomy& a, int width) {
     // Hidden when the silhouette goes on past it: drawn over, or inside another part.
     const Eigen::Vector2d past = p + 2.0 * d;
     const int x = static_cast<int>(past.x()), y = static_cast<int>(past.y());
-    if (x >= 0 && y >= 0 && x < width && y < height && out.image.at<cv::Vec4b>(y, x)[3] > 127) out.hidden.push_back(name);
+    if (x >= 0 && y >= 0 && x < width && y < height && out.image.at<cv::Vec4b>(y, x)[3] > 127)
+      out.hidden.push_back(name);
     return p;
   };
   out.head_tip = tip("nose"), out.tail_tip = tip("tail_tip");
@@ -185,6 +165,45 @@ DrawnCharacter draw_character(const Anatomy& a, int width) {
     if (s.bone && !has_child[s.name] && s.name != "nose" && s.name != "tail_tip" && !is_foot(s.name))
       out.extras[s.name] = tip(s.name);
   return out;
+}
+
+cv::Mat leg_cuts(const Anatomy& a, const DrawnCharacter& drawn) {
+  // Leg cuts, as a cut-out puppet is hinged: each near leg is cut free along the outer three pixels of its
+  // outline wherever that lies over the body or a far leg (and a little past, so the cut opens into the
+  // background), except over the top of its hip or shoulder, where it stays joined.
+  const SegmentEnds ends = segment_ends(a);
+  const size_t n = a.segments.size();
+  const int S = kSupersample, width = drawn.image.cols, height = drawn.image.rows;
+  const double k = drawn.scale * S;
+  auto at = [&](const Eigen::Vector2d& q) {
+    const Eigen::Vector2d p = drawn.pixel(q) * S;
+    return cv::Point2d(p.x(), p.y());
+  };
+  auto cover = [&](auto&& keep, double grow) {
+    cv::Mat m(height * S, width * S, CV_8U, cv::Scalar(0));
+    for (size_t i = 0; i < n; ++i)
+      if (keep(a.segments[i]))
+        capsule(m, at(ends.start[i]), at(ends.end[i]), a.segments[i].r0 * k + grow, a.segments[i].r1 * k + grow, 255);
+    return m;
+  };
+  const double band = kOutline * k;
+  cv::Mat under;
+  cv::dilate(cover([](const auto& s) { return s.layer != Layer::Near; }, band), under,
+             cv::getStructuringElement(cv::MORPH_ELLIPSE, {6 * S + 1, 6 * S + 1}));
+  cv::Mat cuts(height * S, width * S, CV_8U, cv::Scalar(0));
+  for (const std::string leg : {"front_near", "hind_near"}) {
+    auto in_leg = [&](const Anatomy::Segment& s) {
+      return s.name.size() > leg.size() && s.name.compare(s.name.size() - leg.size(), leg.size(), leg) == 0;
+    };
+    cv::Mat outline = cover(in_leg, band) & ~cover(in_leg, band - 3.0 * S) & under;
+    const int top = segment_index(a, (leg == "front_near" ? "shoulder_" : "stifle_") + leg);
+    const int hinge = static_cast<int>(at(ends.start[top]).y + 0.25 * a.segments[top].r0 * k);
+    outline.rowRange(0, std::clamp(hinge, 0, outline.rows)).setTo(0);
+    cuts |= outline;
+  }
+  cv::Mat out;
+  cv::resize(cuts, out, {width, height}, 0, 0, cv::INTER_AREA);
+  return out > 0;
 }
 
 std::string landmarks_to_json(const DrawnCharacter& c) {

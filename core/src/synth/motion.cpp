@@ -47,7 +47,7 @@ Motion make_motion(const std::string& animal, const std::string& gait, const Mot
   MeshOptions mesh_options;
   mesh_options.triangles = options.triangles;
   cv::Mat cut = m.character.image.clone();
-  cut.setTo(cv::Scalar(0, 0, 0, 0), m.character.leg_cuts);
+  cut.setTo(cv::Scalar(0, 0, 0, 0), leg_cuts(rest, m.character));
   m.mesh = mesh_from_image(Image{cut, true}, animal, mesh_options).mesh;
   Eigen::MatrixX2d V;
   Eigen::MatrixX3i F;

@@ -12,10 +12,6 @@ namespace retarget2d {
 
 struct DrawnCharacter {
   cv::Mat image;                                 // BGRA, transparent background, anti-aliased
-  // CV_8U, 255 along the outer edge of each near leg's outline where it lies over the body or a far leg,
-  // but for a hinge over the top of the leg: where a mesh that moves the legs is cut, so the leg slides
-  // over what is behind it (a single-layer mesh joined there tears).
-  cv::Mat leg_cuts;
   Skeleton skeleton;                             // the generator's own joints and bones, labelled A/C/E
   std::map<std::string, Eigen::Vector2d> joints; // every named joint, pixels
   std::vector<std::string> node_names;           // the joint each skeleton node (by id) stands for
@@ -33,6 +29,11 @@ struct DrawnCharacter {
 
 // Draws `anatomy` facing right, `width` pixels wide (the height follows the proportions).
 DrawnCharacter draw_character(const Anatomy& anatomy, int width = 1000);
+
+// Where a mesh of `drawn` (drawn from `anatomy`) that moves the legs is cut: CV_8U, 255 along the outer
+// edge of each near leg's outline where it lies over the body or a far leg, but for a hinge over the top
+// of the leg, so the leg slides over what is behind it (a single-layer mesh joined there tears).
+cv::Mat leg_cuts(const Anatomy& anatomy, const DrawnCharacter& drawn);
 
 // `retarget2d.landmarks/1` JSON of a drawn character (the shared landmarks' fields plus "joints").
 std::string landmarks_to_json(const DrawnCharacter& character);

@@ -232,9 +232,9 @@ bool chord_inside(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const cv::
 
 // Tip clusters: a junction with one limb coming in and two or more short end branches whose ends see each
 // other across the inside of the shape is one tip with several corners (toe, heel and sole of a paw, a
-// flat hoof, the round end of a tail). One straight branch to the outline, through their middle, replaces
-// them: the end node lands on the tip's apex, not on a corner. Ends with a notch between them (two ears,
-// a muzzle beside a mane) are separate tips and stay.
+// flat hoof, the round end of a tail). One straight branch to the outline replaces them: the end node
+// lands on the tip's apex, not on a corner. Ends with a notch between them (two ears, a muzzle beside a
+// mane) are separate tips and stay.
 void merge_tip_clusters(Graph& g, const cv::Mat& mask, double fork) {
   for (bool changed = true; changed;) {
     changed = false;
@@ -254,19 +254,21 @@ void merge_tip_clusters(Graph& g, const cv::Mat& mask, double fork) {
         for (size_t y = x + 1; y < ends.size() && one_tip; ++y)
           one_tip = chord_inside(tip(ends[x]), tip(ends[y]), mask);
       if (!one_tip) continue;
-      // The apex: through the corners' middle (a hoof's sole), or at the one corner that reaches clearly
-      // farthest (a paw's toe).
+      // The apex: through the corners' middle (a hoof's sole, a round tail end), or at the one corner that
+      // reaches clearly farthest from the limb coming in (a paw's toe). Distances are taken from a point
+      // two tip radii up that limb, not from the tip's centre, where toe, heel and sole are all alike.
       const Eigen::Vector2d j = g.nodes[n].p;
+      const Eigen::Vector2d up = along(g.from(others[0], static_cast<int>(n)).path, 2 * g.nodes[n].r);
       Eigen::Vector2d mid = Eigen::Vector2d::Zero(), far = tip(ends[0]);
       double mean = 0;
       for (const int i : ends) {
         mid += tip(i) / static_cast<double>(ends.size());
-        mean += (tip(i) - j).norm() / static_cast<double>(ends.size());
-        if ((tip(i) - j).norm() > (far - j).norm()) far = tip(i);
+        mean += (tip(i) - up).norm() / static_cast<double>(ends.size());
+        if ((tip(i) - up).norm() > (far - up).norm()) far = tip(i);
         g.bones[i].alive = false;
         g.nodes[g.bones[i].a == static_cast<int>(n) ? g.bones[i].b : g.bones[i].a].alive = false;
       }
-      if ((far - j).norm() > 1.5 * mean) mid = far;
+      if ((far - up).norm() > 1.05 * mean) mid = far;
       if ((mid - j).norm() <= 0) continue;
       const Eigen::Vector2d apex = run_to_outline(j, (mid - j).normalized(), mask);
       const int e = static_cast<int>(g.nodes.size());
@@ -302,6 +304,47 @@ void prune_spurs(Graph& g, const SkeletonOptions& o) {
       g.bones[i].alive = false, g.nodes[end].alive = false;
       changed = true;
     }
+    g.dissolve_connections();
+  }
+}
+
+// Removes, least first, end branches whose discs cover less of the shape that no other bone's discs cover
+// than `keep` times the square of the junction's radius: bumps of a round rump or chest, found as several
+// corners, each of which the others make redundant. The raster is coarse; the measure is an area.
+void prune_by_area(Graph& g, const cv::Size& size, double keep) {
+  const double f = 0.25;
+  const cv::Size small(static_cast<int>(size.width * f) + 1, static_cast<int>(size.height * f) + 1);
+  for (;;) {
+    std::vector<cv::Mat> cover(g.bones.size());
+    cv::Mat count = cv::Mat::zeros(small, CV_8U);
+    for (size_t i = 0; i < g.bones.size(); ++i) {
+      if (!g.bones[i].alive) continue;
+      cover[i] = cv::Mat::zeros(small, CV_8U);
+      const auto& b = g.bones[i];
+      for (size_t k = 0; k < b.path.size(); ++k)
+        if (b.r[k] > 0)
+          cv::circle(cover[i], cv::Point(cvRound(b.path[k].x() * f), cvRound(b.path[k].y() * f)),
+                     std::max(1, cvRound(b.r[k] * f)), 1, cv::FILLED);
+      count += cover[i];
+    }
+    const cv::Mat alone = count == 1;
+    double least = keep;
+    int worst = -1;
+    for (size_t i = 0; i < g.bones.size(); ++i) {
+      const auto& b = g.bones[i];
+      if (!b.alive || b.a == b.b) continue;
+      const int da = g.degree(b.a), db = g.degree(b.b);
+      if ((da == 1) == (db == 1)) continue;
+      const int junction = da == 1 ? b.b : b.a;
+      if (g.degree(junction) < 3) continue;
+      const double rj = g.nodes[junction].r;
+      const double unique = cv::countNonZero(cover[i] & alone) / (f * f) / (rj * rj);
+      if (unique < least) least = unique, worst = static_cast<int>(i);
+    }
+    if (worst < 0) return;
+    auto& b = g.bones[worst];
+    b.alive = false;
+    g.nodes[g.degree(b.a) == 0 ? b.a : b.b].alive = false;
     g.dissolve_connections();
   }
 }
@@ -411,20 +454,33 @@ void split_at_bends(Graph& g, double bend, double circle) {
 // Splits each end branch (a limb) where its thickness profile kinks: a straight leg still narrows at the
 // knee, from a tapering forearm to an even cannon. r(s) along the bone is fitted by two lines meeting at
 // the best breakpoint; when their slopes (dimensionless: r per unit of length) differ by more than
-// `kink`, a connection node goes there. No cut inside a node's label circle.
-void split_at_kinks(Graph& g, double kink, double circle) {
+// `kink`, or the branch is longer than `limb` times its median r (a limb has a knee even where it is
+// drawn straight and even), a connection node goes there. No cut inside a node's label circle.
+void split_at_kinks(Graph& g, double kink, double limb, double circle) {
   const size_t count = g.bones.size();
   for (size_t i = 0; i < count; ++i) {
     if (!g.bones[i].alive || g.bones[i].a == g.bones[i].b) continue;
-    if (g.degree(g.bones[i].a) != 1 && g.degree(g.bones[i].b) != 1) continue;
-    const Graph::Bone b = g.bones[i];
+    const int da = g.degree(g.bones[i].a), db = g.degree(g.bones[i].b);
+    if (da != 1 && db != 1) continue;
+    // From the junction (or the other end of a lone bone) to the tip.
+    const Graph::Bone b = g.from(static_cast<int>(i), da == 1 ? g.bones[i].b : g.bones[i].a);
     const size_t m = b.path.size();
     std::vector<double> arc(m, 0.0);
     for (size_t k = 1; k < m; ++k) arc[k] = arc[k - 1] + (b.path[k] - b.path[k - 1]).norm();
-    // Least-squares line through (arc, r) over [lo, hi): slope and squared residual.
-    auto fit = [&](size_t lo, size_t hi, double& slope) {
+    std::vector<double> sorted_r;
+    for (const double r : b.r)
+      if (r > 0) sorted_r.push_back(r);
+    if (sorted_r.size() < 6) continue;
+    std::nth_element(sorted_r.begin(), sorted_r.begin() + sorted_r.size() / 2, sorted_r.end());
+    const double median = sorted_r[sorted_r.size() / 2];
+    // The limb starts where it leaves the body: the branch's first stretch, still as thick as the trunk it
+    // comes out of, would give the strongest kink of all, at the body's edge, not at the knee.
+    size_t lo = 0;
+    while (lo + 1 < m && b.r[lo] > 1.3 * median) ++lo;
+    // Least-squares line through (arc, r) over [from, to): slope and squared residual.
+    auto fit = [&](size_t from, size_t to, double& slope) {
       double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
-      for (size_t k = lo; k < hi; ++k) {
+      for (size_t k = from; k < to; ++k) {
         if (b.r[k] <= 0) continue; // the straight run to the outline carries no thickness
         n += 1, sx += arc[k], sy += b.r[k], sxx += arc[k] * arc[k], sxy += arc[k] * b.r[k], syy += b.r[k] * b.r[k];
       }
@@ -436,13 +492,14 @@ void split_at_kinks(Graph& g, double kink, double circle) {
     const double ra = circle * g.nodes[b.a].r, rb = circle * g.nodes[b.b].r;
     double best = INFINITY, best_slopes = 0;
     size_t at = 0;
-    for (size_t k = 2; k + 2 < m; ++k) {
-      if (arc[k] < std::max(ra, circle * b.r[k]) || arc.back() - arc[k] < std::max(rb, circle * b.r[k])) continue;
+    for (size_t k = lo + 2; k + 2 < m; ++k) {
+      const double own = circle * b.r[k];
+      if (arc[k] < std::max(ra, own) || arc[k] - arc[lo] < own || arc.back() - arc[k] < std::max(rb, own)) continue;
       double s1 = 0, s2 = 0;
-      const double e = fit(0, k + 1, s1) + fit(k, m, s2);
+      const double e = fit(lo, k + 1, s1) + fit(k, m, s2);
       if (e < best) best = e, at = k, best_slopes = std::abs(s1 - s2);
     }
-    if (at == 0 || best_slopes <= kink) continue;
+    if (at == 0 || (best_slopes <= kink && arc.back() - arc[lo] <= limb * median)) continue;
     g.bones[i].alive = false;
     const int c = static_cast<int>(g.nodes.size());
     g.nodes.push_back({b.path[at], b.r[at], true});
@@ -511,8 +568,9 @@ Skeleton skeleton_from_mask(const cv::Mat& input, const SkeletonOptions& o) {
   reach_outline(g, mask);
   merge_tip_clusters(g, mask, o.fork);
   prune_spurs(g, o);
+  prune_by_area(g, mask.size(), o.area);
   split_at_bends(g, o.bend, o.circle);
-  if (o.kink > 0) split_at_kinks(g, o.kink, o.circle);
+  split_at_kinks(g, o.kink > 0 ? o.kink : INFINITY, o.limb > 0 ? o.limb : INFINITY, o.circle);
 
   // Back to the input's pixels.
   Skeleton s;

@@ -16,9 +16,14 @@ struct SkeletonOptions {
   // of the junction it leaves is a bump of the outline (a rump, a chest): pruned. Ears and short tails
   // reach further.
   double spur = 0.15;
+  // End branches whose medial discs cover less of the shape that no other bone covers than this many
+  // squared r of their junction are pruned, least first: the several corners of a round rump or chest,
+  // each made redundant by the others. Ears, short tails and feet cover far more.
+  double area = 0.03;
   // End branches shorter than this many r, out of a junction with only one other bone, whose ends see
   // each other across the shape, are the corners of one tip (a flat hoof, a paw): one branch replaces
-  // them, to the tip's apex, or to the corner reaching clearly farthest (a paw's toe).
+  // them, to the middle of the tip's corners, or to the corner reaching clearly farthest from the limb
+  // (a paw's toe).
   double fork = 2.5;
   // Junctions joined by a straight line shorter than this many r (the smaller of the two) are one
   // junction found twice (method 2.2): merged at their mean.
@@ -28,6 +33,10 @@ struct SkeletonOptions {
   // A limb whose thickness profile changes slope by more than this (r per unit length) gets a connection
   // node there: the knee of a straight leg. 0 turns it off.
   double kink = 0.08;
+  // An end branch longer than this many times its median r (past where it leaves the body) gets a
+  // connection node at its best thickness breakpoint even when the kink is weak: a limb drawn straight
+  // and even still has a knee. 0 turns it off.
+  double limb = 6;
   // The label circle: this many r around a node (method 2.1).
   double circle = 1.5;
   // Boundary samples: one every this fraction of the shape's size (longer side of its bounding box).

@@ -176,7 +176,7 @@ TEST(SkeletonFromMask, HalfAndDoubleResolutionGiveNearlyTheSameGraph) {
     stable += worst <= 2, ++total;
     EXPECT_LE(worst, 3) << animal;
   }
-  // Measured: all 8 within 2 nodes, 4 identical (the issue asks for all 8 identical; see the README).
+  // Measured: all 8 within 2 nodes, 5 identical (the issue asks for all 8 identical; see the README).
   EXPECT_GE(stable, 7) << "characters whose node counts differ by 2 or less across half, full and double size";
 }
 

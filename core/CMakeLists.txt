@@ -14,6 +14,7 @@ add_library(retarget2d_core
   src/io/text_file.cpp
   src/io/skeleton_json.cpp
   src/io/sequence_io.cpp
+  src/io/joints_json.cpp
   src/render/checkerboard.cpp
   src/render/mesh_overlay.cpp
   src/render/skeleton_overlay.cpp
@@ -32,6 +33,15 @@ add_library(retarget2d_core
   src/synth/motion.cpp
   src/synth/sheets.cpp
   src/render/contact_sheet.cpp
+  src/render/parts_overlay.cpp
+  src/motion/deformation_gradients.cpp
+  src/motion/motion_distance.cpp
+  src/motion/rigid_parts.cpp
+  src/motion/part_motions.cpp
+  src/motion/part_borders.cpp
+  src/motion/corrected_skeleton.cpp
+  src/motion/skeleton_tracks.cpp
+  src/motion/motion_joints.cpp
 )
 add_library(retarget2d::core ALIAS retarget2d_core)
 target_include_directories(retarget2d_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -45,5 +55,6 @@ target_compile_definitions(retarget2d_core PUBLIC _USE_MATH_DEFINES)
 set_source_files_properties(src/mesh/triangulate_outline.cpp PROPERTIES COMPILE_OPTIONS "-Wno-unused-parameter")
 target_link_libraries(retarget2d_core PRIVATE CGAL::CGAL)
 
-add_executable(retarget2d cli/main.cpp cli/mesh_command.cpp cli/skeleton_command.cpp cli/draw_command.cpp)
+add_executable(retarget2d cli/main.cpp cli/mesh_command.cpp cli/skeleton_command.cpp cli/draw_command.cpp
+  cli/joints_command.cpp)
 target_link_libraries(retarget2d PRIVATE retarget2d::core CLI11::CLI11 nlohmann_json::nlohmann_json retarget2d_warnings)

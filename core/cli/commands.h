@@ -43,4 +43,10 @@ struct MotionArgs {
 };
 int motion_command(const MotionArgs& args);
 
+struct JointsArgs {
+  std::string sequence, output, overlay, skeleton;
+  bool json = false;
+};
+int joints_command(const JointsArgs& args);
+
 } // namespace retarget2d::cli

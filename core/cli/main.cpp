@@ -74,6 +74,15 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(kMinTriangles, 100000));
   motion_cmd->add_option("--sheet", motion.sheet, "PNG strip of 8 frames over the cycle");
 
+  cli::JointsArgs joints;
+  CLI::App* joints_cmd = app.add_subcommand(
+      "joints", "motion-based joints of a reference SEQUENCE: near-rigid parts, joints, corrected skeleton");
+  joints_cmd->add_option("SEQUENCE", joints.sequence, "folder of OBJ frames (base.obj the base pose)")->required();
+  joints_cmd->add_option("-o,--output", joints.output, "retarget2d.joints/1 JSON to write")->required();
+  joints_cmd->add_option("--overlay", joints.overlay, "PNG of the parts, joints and corrected skeleton");
+  joints_cmd->add_option("--skeleton", joints.skeleton, "a skeleton JSON to correct instead of the extracted one");
+  joints_cmd->add_flag("--json", joints.json, "print a one-object summary on stdout");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -91,6 +100,7 @@ int main(int argc, char** argv) {
     if (*draw_cmd) return cli::draw_command(draw);
     if (*cast_cmd) return cli::cast_command(cast);
     if (*motion_cmd) return cli::motion_command(motion);
+    if (*joints_cmd) return cli::joints_command(joints);
   } catch (const InputError& e) {
     std::cerr << "retarget2d: " << e.what() << "\n";
     return 2;

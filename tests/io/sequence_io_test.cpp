@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 using namespace retarget2d;
@@ -79,4 +80,11 @@ TEST(SequenceIO, BadSequencesNameTheFirstOffendingFile) {
   expect_input_error(tmp.path(), "frame_2.obj: its face list differs");
   write_file(tmp.file("frame_2.obj"), "v 0 0 0\nv nan 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n");
   expect_input_error(tmp.path(), "frame_2.obj");
+  std::filesystem::remove(tmp.file("frame_2.obj"));
+  expect_input_error(tmp.path(), "a single frame");
+  write_file(tmp.file("frame_2.obj"), quad + "f 1 2 3\nf 1 3 4\n");
+  write_file(tmp.file("base.obj"), quad + "v 2 2 0\nf 1 2 3\nf 1 3 4\nf 1 3 5\n");
+  write_file(tmp.file("frame_1.obj"), quad + "v 2 2 0\nf 1 2 3\nf 1 3 4\nf 1 3 5\n");
+  write_file(tmp.file("frame_2.obj"), quad + "v 2 2 0\nf 1 2 3\nf 1 3 4\nf 1 3 5\n");
+  expect_input_error(tmp.path(), "base.obj: triangle 3 has zero area");
 }

@@ -238,7 +238,7 @@ TEST(SkeletonFromMask, RealDrawingsEndTheirLegsHeadAndTailInEndNodes) {
     cv::imwrite(std::string(dir) + "/skeletons-real.png", contact_sheet(overlays, captions, 6, 320));
   std::cout << "real drawings: ends found " << all.found << "/" << all.ends << ", heads " << heads << "/" << images
             << "\n";
-  // Measured 134/137 ends within 8 % of the height, 23 of 24 heads.
+  // Measured 131/137 ends within 8 % of the height, 23 of 24 heads.
   EXPECT_GE(all.recall(), 0.95);
   EXPECT_GE(heads, images - 2);
 }

@@ -3,6 +3,7 @@
 #include "retarget2d/error.h"
 #include "retarget2d/io/atomic_file.h"
 #include "retarget2d/io/mesh_io.h"
+#include "retarget2d/mesh/cotan_laplacian.h"
 
 #include <cmath>
 #include <cstdio>
@@ -57,7 +58,8 @@ bool natural_less(const std::string& a, const std::string& b) {
       while (j2 < b.size() && std::isdigit(static_cast<unsigned char>(b[j2]))) ++j2;
       const std::string x = a.substr(i, i2 - i), y = b.substr(j, j2 - j);
       const size_t zx = x.find_first_not_of('0'), zy = y.find_first_not_of('0');
-      const std::string nx = zx == std::string::npos ? "" : x.substr(zx), ny = zy == std::string::npos ? "" : y.substr(zy);
+      const std::string nx = zx == std::string::npos ? "" : x.substr(zx),
+                        ny = zy == std::string::npos ? "" : y.substr(zy);
       if (nx.size() != ny.size()) return nx.size() < ny.size();
       if (nx != ny) return nx < ny;
       i = i2, j = j2;
@@ -77,8 +79,10 @@ Sequence read_sequence(const std::string& dir) {
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
     if (entry.path().extension() != ".obj") continue;
-    if (name == "base.obj") has_base = true;
-    else files.push_back(name);
+    if (name == "base.obj")
+      has_base = true;
+    else
+      files.push_back(name);
   }
   std::sort(files.begin(), files.end(), natural_less);
   if (files.empty()) throw InputError(dir + ": no frame (*.obj other than base.obj) in the sequence");
@@ -88,6 +92,12 @@ Sequence read_sequence(const std::string& dir) {
   Eigen::MatrixX2d V0;
   Eigen::MatrixX3i F0;
   mesh_to_matrices(seq.base, V0, F0);
+  if (!V0.allFinite()) throw InputError(base_file + ": a vertex coordinate is not finite");
+  const Eigen::VectorXd area = signed_areas(V0, F0);
+  for (Eigen::Index f = 0; f < F0.rows(); ++f)
+    if (std::abs(area(f)) <= 1e-12 * std::max(1.0, V0.cwiseAbs().maxCoeff() * V0.cwiseAbs().maxCoeff()))
+      throw InputError(base_file + ": triangle " + std::to_string(f + 1) + " has zero area in the base pose");
+  if (files.size() < 2) throw InputError(dir + ": a single frame is no motion (at least two are needed)");
   for (const std::string& name : files) {
     const std::string path = dir + "/" + name;
     Eigen::MatrixX2d V;
@@ -127,8 +137,10 @@ void write_sequence(const std::string& dir, const Mesh& base, const std::vector<
         }
       for (Eigen::Index i = 0; i < F.rows(); ++i) {
         const int a = F(i, 0) + 1, b = F(i, 1) + 1, c = F(i, 2) + 1;
-        if (texcoords) std::snprintf(buf, sizeof buf, "f %d/%d %d/%d %d/%d\n", a, a, b, b, c, c);
-        else std::snprintf(buf, sizeof buf, "f %d %d %d\n", a, b, c);
+        if (texcoords)
+          std::snprintf(buf, sizeof buf, "f %d/%d %d/%d %d/%d\n", a, a, b, b, c, c);
+        else
+          std::snprintf(buf, sizeof buf, "f %d %d %d\n", a, b, c);
         out += buf;
       }
       const bool ok = std::fwrite(out.data(), 1, out.size(), f) == out.size();

@@ -16,7 +16,8 @@ cv::Mat mesh_mask(const Mesh& mesh) {
   constexpr double kMaxSide = 16384;
   if (V.minCoeff() < -1 || V.maxCoeff() > kMaxSide || !V.allFinite())
     throw InputError("the mesh is not in image pixel coordinates (0 to 16384)");
-  const int w = static_cast<int>(std::ceil(V.col(0).maxCoeff())) + 2, h = static_cast<int>(std::ceil(V.col(1).maxCoeff())) + 2;
+  const int w = static_cast<int>(std::ceil(V.col(0).maxCoeff())) + 2,
+            h = static_cast<int>(std::ceil(V.col(1).maxCoeff())) + 2;
   cv::Mat mask(h, w, CV_8U, cv::Scalar(0));
   constexpr int kShift = 4; // sub-pixel vertex positions; pixel centres at +0.5
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
@@ -27,6 +28,35 @@ cv::Mat mesh_mask(const Mesh& mesh) {
     cv::fillConvexPoly(mask, tri, 3, cv::Scalar(255), cv::LINE_8, kShift);
   }
   return mask;
+}
+
+cv::Mat close_slits(const cv::Mat& mask, int width) {
+  const int k = 2 * (width / 2) + 1;
+  cv::Mat padded, closed;
+  cv::copyMakeBorder(mask > 0, padded, k, k, k, k, cv::BORDER_CONSTANT, 0);
+  cv::morphologyEx(padded, closed, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {k, k}));
+  // Background components of each: the one touching the border is outside, the others are holes.
+  auto holes = [](const cv::Mat& m) {
+    cv::Mat labels;
+    cv::connectedComponents(m == 0, labels, 4, CV_32S);
+    return labels;
+  };
+  const cv::Mat before = holes(padded), after = holes(closed);
+  const int outside_before = before.at<int>(0, 0), outside_after = after.at<int>(0, 0);
+  // A hole of `closed` whose pixels were outside before is new: reopen the closing pixels around it.
+  cv::Mat added = closed & (padded == 0), reopen = cv::Mat::zeros(closed.size(), CV_8U);
+  double top = 0;
+  cv::minMaxLoc(after, nullptr, &top);
+  for (int label = 1; label <= static_cast<int>(top); ++label) {
+    if (label == outside_after) continue;
+    const cv::Mat hole = after == label;
+    if (cv::countNonZero(hole & (before == outside_before)) == 0) continue; // a hole before too
+    cv::Mat grown;
+    cv::dilate(hole, grown, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * k + 1, 2 * k + 1}));
+    reopen |= grown & added;
+  }
+  closed.setTo(0, reopen);
+  return closed(cv::Rect(k, k, mask.cols, mask.rows)).clone();
 }
 
 } // namespace retarget2d

@@ -9,11 +9,8 @@
 
 namespace retarget2d {
 
-cv::Mat skeleton_overlay(const cv::Mat& image, const Skeleton& skeleton, int max_side) {
-  const double scale = static_cast<double>(max_side) / std::max(image.cols, image.rows);
-  cv::Mat pic;
-  cv::resize(on_checkerboard(image), pic, cv::Size(), scale, scale, scale < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
-  pic = 0.55 * pic + 0.45 * cv::Scalar(255, 255, 255); // fade the drawing so the skeleton reads
+void draw_skeleton(cv::Mat& pic, const Skeleton& skeleton, double scale) {
+  const int max_side = std::max(pic.cols, pic.rows);
   constexpr int kShift = 4;
   auto at = [&](double x, double y) {
     return cv::Point(static_cast<int>(std::lround(x * scale * (1 << kShift))),
@@ -39,6 +36,14 @@ cv::Mat skeleton_overlay(const cv::Mat& image, const Skeleton& skeleton, int max
                 cv::LINE_AA);
     cv::putText(pic, std::string(1, n.label), text, cv::FONT_HERSHEY_SIMPLEX, font, colour, 2, cv::LINE_AA);
   }
+}
+
+cv::Mat skeleton_overlay(const cv::Mat& image, const Skeleton& skeleton, int max_side) {
+  const double scale = static_cast<double>(max_side) / std::max(image.cols, image.rows);
+  cv::Mat pic;
+  cv::resize(on_checkerboard(image), pic, cv::Size(), scale, scale, scale < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+  pic = 0.55 * pic + 0.45 * cv::Scalar(255, 255, 255); // fade the drawing so the skeleton reads
+  draw_skeleton(pic, skeleton, scale);
   return pic;
 }
 

@@ -16,8 +16,8 @@ struct Sequence {
 
 // Reads a SEQUENCE directory: `base.obj` (or, without it, the first frame) as the base pose, the other
 // *.obj files as frames in natural name order (frame_2 before frame_10). Throws InputError naming the
-// first offending file when the folder is missing or holds no frame, a frame's vertex count or face list
-// differs from the base's, or a coordinate is not finite.
+// first offending file when the folder is missing or holds fewer than two frames, a base triangle has zero
+// area, a frame's vertex count or face list differs from the base's, or a coordinate is not finite.
 Sequence read_sequence(const std::string& dir);
 
 // Writes `base` as DIR/base.obj (with texture coordinates when it has them) and each frame as

@@ -10,4 +10,10 @@ namespace retarget2d {
 // mesh has coordinates below zero or over 16384 (it is not in image pixels).
 cv::Mat mesh_mask(const Mesh& mesh);
 
+// `mask` with slits up to `width` pixels wide closed, where closing them encloses no new hole: a mesh whose
+// near legs are cut free of the body along their outline rasterises with such slits, and the medial axis
+// would go round them; a tail that nearly touches a leg keeps its gap.
+//   mask  CV_8U, nonzero inside
+cv::Mat close_slits(const cv::Mat& mask, int width);
+
 } // namespace retarget2d

@@ -10,4 +10,7 @@ namespace retarget2d {
 //   image  BGRA (CV_8UC4) the skeleton's pixel coordinates refer to
 cv::Mat skeleton_overlay(const cv::Mat& image, const Skeleton& skeleton, int max_side = 1200);
 
+// Draws `skeleton` as skeleton_overlay does onto `picture` (BGR), whose pixels are the skeleton's times `scale`.
+void draw_skeleton(cv::Mat& picture, const Skeleton& skeleton, double scale);
+
 } // namespace retarget2d

@@ -1,0 +1,23 @@
+#pragma once
+#include "retarget2d/motion/part_borders.h"
+#include "retarget2d/skeleton/skeleton.h"
+
+#include <vector>
+
+namespace retarget2d {
+
+// A skeleton corrected by the motion's joints (method 1.2, paper Fig. 5).
+struct CorrectedSkeleton {
+  Skeleton skeleton;
+  std::vector<int> joint; // per node (same order): the border it sits on, -1 where no motion joint is
+};
+
+// Moves each junction and connection node to the nearest joint within `reach` times its radius (ends stay:
+// they are tips, not pivots); then, where a bone passes within `reach` times the local radius of a joint
+// no node took, adds a connection node there. Every other node is kept: motion finds only the joints that
+// move (a gallop hardly bends the neck), so the extracted skeleton stands wherever it says nothing.
+//   borders  from part_borders; only those marked joint are used
+CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector<PartBorder>& borders,
+                                     double reach = 1.0);
+
+} // namespace retarget2d

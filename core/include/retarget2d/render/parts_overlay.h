@@ -1,0 +1,19 @@
+#pragma once
+#include "retarget2d/mesh/mesh.h"
+#include "retarget2d/motion/part_borders.h"
+#include "retarget2d/skeleton/skeleton.h"
+
+#include <opencv2/core.hpp>
+#include <vector>
+
+namespace retarget2d {
+
+// A picture of a reference's near-rigid parts (paper Fig. 4): each part's faces in its own colour, joint
+// borders in orange, sliding seams in grey, and the skeleton over them with its A/C/E labels, scaled so the
+// longer side is `max_side` pixels.
+//   mesh   base pose in image pixels
+//   parts  #F part per face
+cv::Mat parts_overlay(const Mesh& mesh, const Eigen::VectorXi& parts, const std::vector<PartBorder>& borders,
+                      const FaceEdges& edges, const Skeleton& skeleton, int max_side = 1200);
+
+} // namespace retarget2d

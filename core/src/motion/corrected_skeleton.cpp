@@ -1,0 +1,92 @@
+#include "retarget2d/motion/corrected_skeleton.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace retarget2d {
+
+CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector<PartBorder>& borders, double reach) {
+  CorrectedSkeleton out{skeleton, std::vector<int>(skeleton.nodes.size(), -1)};
+  Skeleton& s = out.skeleton;
+  std::vector<bool> taken(borders.size(), false);
+  auto radius = [&](double r, const PartBorder& b) { return r > 0 ? r : b.thickness / 2; };
+  // A joint found twice (a thin band of faces between two parts has a border on each side) is taken once.
+  auto take = [&](size_t j, double r) {
+    for (size_t k = 0; k < borders.size(); ++k)
+      if ((borders[k].point - borders[j].point).norm() <= r) taken[k] = true;
+    taken[j] = true;
+  };
+
+  // Nearest pairs first, so two nodes never claim one joint and a node takes its closest.
+  struct Candidate {
+    double d;
+    size_t node, border;
+  };
+  std::vector<Candidate> candidates;
+  for (size_t n = 0; n < s.nodes.size(); ++n) {
+    if (s.nodes[n].label == 'E') continue;
+    const Eigen::Vector2d p(s.nodes[n].x, s.nodes[n].y);
+    for (size_t j = 0; j < borders.size(); ++j) {
+      if (!borders[j].joint) continue;
+      const double d = (borders[j].point - p).norm();
+      if (d <= reach * radius(s.nodes[n].radius, borders[j])) candidates.push_back({d, n, j});
+    }
+  }
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.d < b.d; });
+  for (const auto& c : candidates) {
+    if (out.joint[c.node] >= 0 || taken[c.border]) continue;
+    out.joint[c.node] = static_cast<int>(c.border);
+    auto& n = s.nodes[c.node];
+    take(c.border, reach * radius(n.radius, borders[c.border]));
+    n.x = borders[c.border].point.x(), n.y = borders[c.border].point.y();
+    for (auto& b : s.bones) {
+      if (b.from == n.id) b.path.row(0) << n.x, n.y;
+      if (b.to == n.id) b.path.row(b.path.rows() - 1) << n.x, n.y;
+    }
+  }
+
+  // Joints no node took: a connection node where a bone passes close, away from the bone's own ends.
+  for (size_t j = 0; j < borders.size(); ++j) {
+    if (!borders[j].joint || taken[j]) continue;
+    const Eigen::Vector2d q = borders[j].point;
+    double best = std::numeric_limits<double>::infinity();
+    size_t bone = 0;
+    Eigen::Index at = 0;
+    for (size_t i = 0; i < s.bones.size(); ++i) {
+      const auto& b = s.bones[i];
+      for (Eigen::Index k = 1; k + 1 < b.path.rows(); ++k) {
+        const double d = (b.path.row(k).transpose() - q).norm();
+        const double r = b.radius.size() == b.path.rows() && b.radius(k) > 0 ? b.radius(k) : borders[j].thickness / 2;
+        if (d <= reach * r && d < best) best = d, bone = i, at = k;
+      }
+    }
+    if (!std::isfinite(best)) continue;
+    const Skeleton::Bone old = s.bones[bone];
+    const Skeleton::Node& from = node(s, old.from);
+    const Skeleton::Node& to = node(s, old.to);
+    // Not inside either end's radius: that end is the joint already, or too close to tell.
+    const double r =
+        old.radius.size() == old.path.rows() && old.radius(at) > 0 ? old.radius(at) : borders[j].thickness / 2;
+    if ((Eigen::Vector2d(from.x, from.y) - q).norm() < r || (Eigen::Vector2d(to.x, to.y) - q).norm() < r) continue;
+    Skeleton::Node c{static_cast<int>(s.nodes.size()), q.x(), q.y(), 'C', r};
+    for (const auto& n : s.nodes) c.id = std::max(c.id, n.id + 1);
+    s.nodes.push_back(c);
+    out.joint.push_back(static_cast<int>(j));
+    take(j, reach * r);
+    Skeleton::Bone first = old, second = old;
+    first.to = c.id, second.from = c.id;
+    first.path = old.path.topRows(at + 1), second.path = old.path.bottomRows(old.path.rows() - at);
+    first.path.row(at) << q.x(), q.y();
+    second.path.row(0) << q.x(), q.y();
+    if (old.radius.size() == old.path.rows())
+      first.radius = old.radius.head(at + 1), second.radius = old.radius.tail(old.path.rows() - at);
+    int next_id = 0;
+    for (const auto& b : s.bones) next_id = std::max(next_id, b.id + 1);
+    second.id = next_id;
+    s.bones[bone] = first;
+    s.bones.push_back(second);
+  }
+  return out;
+}
+
+} // namespace retarget2d

@@ -1,0 +1,50 @@
+#include "retarget2d/render/parts_overlay.h"
+
+#include "retarget2d/render/skeleton_overlay.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace retarget2d {
+
+cv::Mat parts_overlay(const Mesh& mesh, const Eigen::VectorXi& parts, const std::vector<PartBorder>& borders,
+                      const FaceEdges& edges, const Skeleton& skeleton, int max_side) {
+  Eigen::MatrixX2d V;
+  Eigen::MatrixX3i F;
+  mesh_to_matrices(mesh, V, F);
+  const double w = V.col(0).maxCoeff() + 2, h = V.col(1).maxCoeff() + 2;
+  const double scale = max_side / std::max(w, h);
+  cv::Mat pic(static_cast<int>(h * scale) + 1, static_cast<int>(w * scale) + 1, CV_8UC3, cv::Scalar(255, 255, 255));
+  constexpr int kShift = 4;
+  auto at = [&](const Eigen::Vector2d& p) {
+    return cv::Point(static_cast<int>(std::lround(p.x() * scale * (1 << kShift))),
+                     static_cast<int>(std::lround(p.y() * scale * (1 << kShift))));
+  };
+  // Light, well-separated hues: the golden angle around the hue circle.
+  auto colour = [](int part) {
+    cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar(std::fmod(part * 137.508, 360.0) / 2, 110, 235)), bgr;
+    cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
+    const cv::Vec3b c = bgr.at<cv::Vec3b>(0, 0);
+    return cv::Scalar(c[0], c[1], c[2]);
+  };
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    cv::Point tri[3];
+    for (int k = 0; k < 3; ++k) tri[k] = at(V.row(F(f, k)).transpose());
+    cv::fillConvexPoly(pic, tri, 3, colour(parts(f)), cv::LINE_AA, kShift);
+  }
+  // Seams in grey, then joints in orange over them.
+  const int line = std::max(2, max_side / 300);
+  for (const bool joints : {false, true})
+    for (const auto& r : borders)
+      if (r.joint == joints)
+        for (const Eigen::Index i : r.edges)
+          cv::line(pic, at(V.row(edges.ends(i, 0)).transpose()), at(V.row(edges.ends(i, 1)).transpose()),
+                   joints ? cv::Scalar(0, 140, 255) : cv::Scalar(150, 150, 150), joints ? line : 1, cv::LINE_AA,
+                   kShift);
+  draw_skeleton(pic, skeleton, scale);
+  return pic;
+}
+
+} // namespace retarget2d

@@ -1,0 +1,125 @@
+#include "retarget2d/mesh/cotan_laplacian.h"
+#include "retarget2d/motion/deformation_gradients.h"
+#include "retarget2d/motion/motion_distance.h"
+#include "retarget2d/motion/part_borders.h"
+#include "retarget2d/motion/part_motions.h"
+#include "retarget2d/motion/rigid_parts.h"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace retarget2d;
+
+namespace {
+
+// A 100 by 20 strip, a regular grid of 2 by 2 squares cut into triangles.
+Sequence strip() {
+  const int nx = 51, ny = 11;
+  Eigen::MatrixX2d V(nx * ny, 2);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) V.row(j * nx + i) << 2.0 * i, 2.0 * j;
+  Eigen::MatrixX3i F(2 * (nx - 1) * (ny - 1), 3);
+  int f = 0;
+  for (int j = 0; j + 1 < ny; ++j)
+    for (int i = 0; i + 1 < nx; ++i) {
+      const int a = j * nx + i, b = a + 1, c = a + nx + 1, d = a + nx;
+      F.row(f++) << a, b, c;
+      F.row(f++) << a, c, d;
+    }
+  Sequence s;
+  s.base = mesh_from_matrices(V, F);
+  return s;
+}
+
+// The strip's right half turned by `angle` about the hinge (50, 10), the column of vertices at it halfway.
+Eigen::MatrixX2d bent(const Eigen::MatrixX2d& V, double angle) {
+  Eigen::MatrixX2d out = V;
+  for (Eigen::Index v = 0; v < V.rows(); ++v) {
+    const double w = std::clamp((V(v, 0) - 49) / 2, 0.0, 1.0), a = w * angle;
+    const Eigen::Vector2d d = V.row(v).transpose() - Eigen::Vector2d(50, 10);
+    out.row(v) = (Eigen::Vector2d(50, 10) + Eigen::Rotation2Dd(a) * d).transpose();
+  }
+  return out;
+}
+
+} // namespace
+
+TEST(DeformationGradients, AnAffineMapIsEveryFacesGradient) {
+  Sequence s = strip();
+  Eigen::MatrixX2d V0;
+  Eigen::MatrixX3i F;
+  mesh_to_matrices(s.base, V0, F);
+  Eigen::Matrix2d A;
+  A << 1.3, -0.4, 0.25, 0.8;
+  const Eigen::MatrixX2d V = (V0 * A.transpose()).rowwise() + Eigen::RowVector2d(5, -7);
+  const Eigen::MatrixX4d G = deformation_gradients(edge_matrix_inverses(V0, F), F, V);
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    EXPECT_NEAR(G(f, 0), A(0, 0), 1e-12);
+    EXPECT_NEAR(G(f, 1), A(0, 1), 1e-12);
+    EXPECT_NEAR(G(f, 2), A(1, 0), 1e-12);
+    EXPECT_NEAR(G(f, 3), A(1, 1), 1e-12);
+  }
+}
+
+TEST(MotionDistance, AHingeIsWhereTheDistanceIs) {
+  Sequence s = strip();
+  Eigen::MatrixX2d V0;
+  Eigen::MatrixX3i F;
+  mesh_to_matrices(s.base, V0, F);
+  for (int t = 0; t < 12; ++t) s.frames.push_back(bent(V0, 0.6 * std::sin(t * M_PI / 6)));
+  const MotionDistance d = motion_distance(s);
+  double hinge = 0, rest = 0;
+  for (Eigen::Index i = 0; i < d.D.size(); ++i) {
+    const double x = (V0(d.edges.ends(i, 0), 0) + V0(d.edges.ends(i, 1), 0)) / 2;
+    (std::abs(x - 50) < 3 ? hinge : rest) = std::max(std::abs(x - 50) < 3 ? hinge : rest, d.D(i));
+  }
+  EXPECT_GT(hinge, 0.01);
+  EXPECT_LT(rest, 1e-20) << "rigid halves have identical gradients";
+
+  // Two rigid halves (and the column of faces at the hinge, which bends: a band of its own), joints only at
+  // the hinge, turning as far as the motion does.
+  const Eigen::VectorXi parts = rigid_parts(signed_areas(V0, F).cwiseAbs(), d.edges, d.D);
+  EXPECT_GE(parts.maxCoeff() + 1, 2);
+  EXPECT_LE(parts.maxCoeff() + 1, 4);
+  const auto members = part_vertices(F, parts, V0.rows());
+  std::vector<std::vector<Rigid2>> motions;
+  for (const auto& frame : s.frames) motions.push_back(part_motions(V0, members, frame));
+  const auto borders = part_borders(s.base, d.edges, parts, motions);
+  ASSERT_FALSE(borders.empty());
+  for (const auto& b : borders) {
+    EXPECT_TRUE(b.joint);
+    EXPECT_NEAR(b.point.x(), 50, 2.5);
+    EXPECT_NEAR(b.point.y(), 10, 1.5);
+    EXPECT_GT(b.thickness, 5);
+    EXPECT_GT(b.turn, 0.25 * 180 / M_PI);
+  }
+}
+
+TEST(MotionDistance, FramesTheMeshCannotFollowAreLeftOut) {
+  Sequence s = strip();
+  Eigen::MatrixX2d V0;
+  Eigen::MatrixX3i F;
+  mesh_to_matrices(s.base, V0, F);
+  s.frames = {bent(V0, 0.3), bent(V0, -0.3), V0};
+  s.frames[2].col(0) = 100 - s.frames[2].col(0).array(); // mirrored: every face flipped
+  const MotionDistance d = motion_distance(s);
+  EXPECT_TRUE(d.frame_used[0]);
+  EXPECT_TRUE(d.frame_used[1]);
+  EXPECT_FALSE(d.frame_used[2]);
+  EXPECT_NEAR(d.folded(2), 1.0, 1e-12);
+}
+
+TEST(PartMotions, KabschRecoversARigidMotion) {
+  Sequence s = strip();
+  Eigen::MatrixX2d V0;
+  Eigen::MatrixX3i F;
+  mesh_to_matrices(s.base, V0, F);
+  const Eigen::Matrix2d R = Eigen::Rotation2Dd(0.7).toRotationMatrix();
+  const Eigen::MatrixX2d V = (V0 * R.transpose()).rowwise() + Eigen::RowVector2d(3, 4);
+  const auto m = part_motions(V0, part_vertices(F, Eigen::VectorXi::Zero(F.rows()), V0.rows()), V);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_LT((m[0].R - R).norm(), 1e-12);
+  EXPECT_LT((m[0].t - Eigen::Vector2d(3, 4)).norm(), 1e-9);
+}

@@ -1,0 +1,198 @@
+#include "retarget2d/error.h"
+#include "retarget2d/io/sequence_io.h"
+#include "retarget2d/motion/motion_joints.h"
+#include "retarget2d/render/contact_sheet.h"
+#include "retarget2d/render/parts_overlay.h"
+#include "support/test_support.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <set>
+
+using namespace retarget2d;
+
+namespace {
+
+const std::string kMotions = std::string(RETARGET2D_SOURCE_DIR) + "/data/motions/";
+
+// A motion's ground truth (joints.json): every joint in the base pose and in each frame.
+struct Truth {
+  std::vector<std::string> names;
+  std::vector<Eigen::Vector2d> base;
+  std::vector<std::vector<Eigen::Vector2d>> frames;
+  std::vector<int> bending; // joints that bend by 10 degrees or more over the motion and are drawn
+};
+
+Truth truth(const std::string& dir) {
+  nlohmann::json j;
+  std::ifstream(dir + "/joints.json") >> j;
+  Truth t;
+  t.names = j["names"].get<std::vector<std::string>>();
+  const std::set<std::string> hidden = j["hidden"].get<std::set<std::string>>();
+  for (const auto& n : j["skeleton"]["nodes"]) t.base.emplace_back(n["x"].get<double>(), n["y"].get<double>());
+  for (const auto& f : j["frames"]) {
+    t.frames.emplace_back();
+    for (const auto& p : f["nodes"]) t.frames.back().emplace_back(p[0].get<double>(), p[1].get<double>());
+  }
+  std::vector<std::vector<int>> next(t.base.size());
+  for (const auto& b : j["skeleton"]["bones"]) {
+    next[b["from"].get<size_t>()].push_back(b["to"].get<int>());
+    next[b["to"].get<size_t>()].push_back(b["from"].get<int>());
+  }
+  for (size_t n = 0; n < t.base.size(); ++n) {
+    if (next[n].size() < 2 || hidden.count(t.names[n])) continue;
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& f : t.frames) {
+      const Eigen::Vector2d a = f[static_cast<size_t>(next[n][0])] - f[n],
+                            b = f[static_cast<size_t>(next[n][1])] - f[n];
+      const double angle = std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b)) * 180 / M_PI;
+      lo = std::min(lo, angle), hi = std::max(hi, angle);
+    }
+    if (hi - lo >= 10) t.bending.push_back(static_cast<int>(n));
+  }
+  return t;
+}
+
+double height(const Sequence& s) {
+  Eigen::MatrixX2d V;
+  Eigen::MatrixX3i F;
+  mesh_to_matrices(s.base, V, F);
+  return V.col(1).maxCoeff() - V.col(1).minCoeff();
+}
+
+// The corrected node nearest to p, and its distance.
+std::pair<int, double> nearest(const Skeleton& s, const Eigen::Vector2d& p) {
+  std::pair<int, double> best{-1, INFINITY};
+  for (size_t n = 0; n < s.nodes.size(); ++n) {
+    const double d = (Eigen::Vector2d(s.nodes[n].x, s.nodes[n].y) - p).norm();
+    if (d < best.second) best = {static_cast<int>(n), d};
+  }
+  return best;
+}
+
+} // namespace
+
+// The measure on the project's own motions: every ground-truth joint that bends has a corrected
+// node within 4 % of the height, no more than one spurious node per limb, and the node follows its joint.
+TEST(MotionJoints, TheProjectsMotionsFindTheirBendingJoints) {
+  int bending = 0, found = 0;
+  for (const std::string name : {"horse-walk", "horse-gallop", "panther-walk", "panther-gallop", "camel-walk",
+                                 "camel-gallop", "cat-walk", "cat-gallop"}) {
+    const Sequence s = read_sequence(kMotions + name);
+    const Truth t = truth(kMotions + name);
+    const MotionJoints m = motion_joints(s);
+    const double h = height(s);
+    std::string missed;
+    int here = 0;
+    for (const int j : t.bending) {
+      const auto [n, d] = nearest(m.corrected.skeleton, t.base[static_cast<size_t>(j)]);
+      if (d > 0.04 * h) {
+        missed += " " + t.names[static_cast<size_t>(j)];
+        continue;
+      }
+      ++here;
+      double error = 0;
+      for (size_t f = 0; f < s.frames.size(); ++f)
+        error += (m.tracks[f].row(n).transpose() - t.frames[f][static_cast<size_t>(j)]).norm() / s.frames.size();
+      EXPECT_LT(error, 0.05 * h) << name << " " << t.names[static_cast<size_t>(j)] << " is not followed";
+    }
+    // Spurious: junction and connection nodes far from every ground-truth joint.
+    int spurious = 0;
+    for (const auto& node : m.corrected.skeleton.nodes) {
+      if (node.label == 'E') continue;
+      bool near = false;
+      for (const auto& p : t.base) near = near || (Eigen::Vector2d(node.x, node.y) - p).norm() < 0.04 * h;
+      spurious += !near;
+    }
+    std::cout << name << ": bending joints found " << here << "/" << t.bending.size() << ", spurious nodes " << spurious
+              << ", parts " << m.parts.maxCoeff() + 1 << (missed.empty() ? "" : "; missed:") << missed << "\n";
+    EXPECT_LE(spurious, 8) << name; // six limbs: four legs, neck and head, tail
+    bending += static_cast<int>(t.bending.size()), found += here;
+  }
+  std::cout << "bending joints found " << found << "/" << bending << "\n";
+  // Measured: 73/94. The near shoulder is nearly always missed: shoulder blade and upper arm move as one part.
+  EXPECT_GE(found, 0.75 * bending);
+}
+
+TEST(MotionJoints, TheJointsDoNotDependOnHowTheMotionWasMade) {
+  const Sequence smooth = read_sequence(kMotions + "horse-gallop");
+  const Sequence stretch = read_sequence(kMotions + "horse-gallop-stretch");
+  Sequence halved = smooth;
+  halved.frames.clear();
+  for (size_t f = 0; f < smooth.frames.size(); f += 2) halved.frames.push_back(smooth.frames[f]);
+  const Truth t = truth(kMotions + "horse-gallop");
+  const double h = height(smooth);
+  const MotionJoints a = motion_joints(smooth), b = motion_joints(stretch), c = motion_joints(halved);
+  for (const int j : t.bending) {
+    const Eigen::Vector2d p = t.base[static_cast<size_t>(j)];
+    const double da = nearest(a.corrected.skeleton, p).second, db = nearest(b.corrected.skeleton, p).second,
+                 dc = nearest(c.corrected.skeleton, p).second;
+    const std::string& name = t.names[static_cast<size_t>(j)];
+    EXPECT_EQ(da <= 0.04 * h, db <= 0.04 * h) << name << ": the stretch recipe finds it differently";
+    EXPECT_EQ(da <= 0.04 * h, dc <= 0.04 * h) << name << ": every second frame finds it differently";
+  }
+}
+
+TEST(MotionJoints, RealSequences) {
+  RETARGET2D_SHARED_DATA_OR_SKIP(data);
+  const Sequence horse = read_sequence(data + "/motion/sumner_gallop_2d/horse");
+  const MotionJoints m = motion_joints(horse);
+  const int parts = m.parts.maxCoeff() + 1;
+  std::cout << "sumner horse gallop: " << parts << " parts\n";
+  EXPECT_GE(parts, 10);
+  EXPECT_LE(parts, 25);
+  // Every leg is cut: each foot's branch, from its end up to the first junction, has at least two nodes
+  // between (knee or hock, and fetlock).
+  const Skeleton& s = m.corrected.skeleton;
+  const double h = height(horse);
+  double bottom = -INFINITY;
+  for (const auto& n : s.nodes) bottom = std::max(bottom, n.y);
+  int feet = 0;
+  for (const auto& n : s.nodes) {
+    if (n.label != 'E' || n.y < bottom - 0.3 * h) continue;
+    ++feet;
+    int at = n.id, from = -1, between = 0;
+    for (int guard = 0; guard < 100; ++guard) {
+      int next = -1;
+      for (const int i : bones_at(s, at)) {
+        const int o = s.bones[static_cast<size_t>(i)].from == at ? s.bones[static_cast<size_t>(i)].to
+                                                                 : s.bones[static_cast<size_t>(i)].from;
+        if (o != from) next = o;
+      }
+      if (next < 0 || node(s, next).label == 'A') break;
+      from = at, at = next, ++between;
+    }
+    EXPECT_GE(between, 2) << "the leg ending at (" << n.x << ", " << n.y << ")";
+  }
+  EXPECT_EQ(feet, 4);
+
+  // The overlays cannot be committed (research-only data): they go where RETARGET2D_ARTIFACTS points.
+  std::vector<cv::Mat> overlays{parts_overlay(horse.base, m.parts, m.borders, m.distance.edges, s, 900)};
+  std::vector<std::string> captions{"sumner horse gallop"};
+
+  // The cat's key poses 4 (rolled on its back) and 7 (curled up asleep) fold more than a 2D mesh can follow.
+  const Sequence cat = read_sequence(data + "/motion/sumner_cat_lion_2d/cat");
+  const MotionJoints k = motion_joints(cat);
+  for (size_t f = 0; f < cat.frames.size(); ++f) {
+    const bool unfollowable =
+        cat.frame_files[f].find("04") != std::string::npos || cat.frame_files[f].find("07") != std::string::npos;
+    EXPECT_EQ(k.distance.frame_used[f], !unfollowable) << cat.frame_files[f];
+  }
+  overlays.push_back(parts_overlay(cat.base, k.parts, k.borders, k.distance.edges, k.corrected.skeleton, 900));
+  captions.push_back("sumner cat poses");
+  const Sequence walk = read_sequence(data + "/motion/walking_cat_2d");
+  const MotionJoints w = motion_joints(walk);
+  std::cout << "walking cat: " << w.parts.maxCoeff() + 1 << " parts; cat poses: " << k.parts.maxCoeff() + 1 << "\n";
+  EXPECT_GE(w.parts.maxCoeff() + 1, 10);
+  EXPECT_LE(w.parts.maxCoeff() + 1, 40);
+  overlays.push_back(parts_overlay(walk.base, w.parts, w.borders, w.distance.edges, w.corrected.skeleton, 900));
+  captions.push_back("walking cat");
+  if (const char* dir = std::getenv("RETARGET2D_ARTIFACTS"))
+    cv::imwrite(std::string(dir) + "/joints-real.png", contact_sheet(overlays, captions, 3, 600));
+}

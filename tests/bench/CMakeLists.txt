@@ -6,3 +6,6 @@ target_link_libraries(bench_mesh PRIVATE retarget2d_test_support retarget2d_warn
 add_executable(bench_skeleton bench_skeleton.cpp)
 target_link_libraries(bench_skeleton PRIVATE retarget2d_test_support retarget2d_warnings)
 target_compile_definitions(bench_skeleton PRIVATE RETARGET2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_motion bench_motion.cpp)
+target_link_libraries(bench_motion PRIVATE retarget2d_test_support retarget2d_warnings)

@@ -139,6 +139,15 @@ TEST(MotionJoints, TheJointsDoNotDependOnHowTheMotionWasMade) {
   }
 }
 
+TEST(MotionJoints, TheCommittedPictureOfTheHorseGallopsJointsIsCurrent) {
+  const Sequence s = read_sequence(kMotions + "horse-gallop");
+  const MotionJoints m = motion_joints(s);
+  const cv::Mat drawn = parts_overlay(s.base, m.parts, m.borders, m.distance.edges, m.corrected.skeleton);
+  const cv::Mat committed = cv::imread(std::string(RETARGET2D_SOURCE_DIR) + "/data/pictures/joints-horse-gallop.png");
+  ASSERT_EQ(committed.size(), drawn.size()) << "run scripts/regenerate-data";
+  EXPECT_EQ(cv::norm(committed, drawn, cv::NORM_INF), 0) << "run scripts/regenerate-data";
+}
+
 TEST(MotionJoints, RealSequences) {
   RETARGET2D_SHARED_DATA_OR_SKIP(data);
   const Sequence horse = read_sequence(data + "/motion/sumner_gallop_2d/horse");

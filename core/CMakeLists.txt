@@ -15,6 +15,7 @@ add_library(retarget2d_core
   src/io/skeleton_json.cpp
   src/io/sequence_io.cpp
   src/io/joints_json.cpp
+  src/io/match_json.cpp
   src/render/checkerboard.cpp
   src/render/mesh_overlay.cpp
   src/render/skeleton_overlay.cpp
@@ -34,6 +35,7 @@ add_library(retarget2d_core
   src/synth/sheets.cpp
   src/render/contact_sheet.cpp
   src/render/parts_overlay.cpp
+  src/render/match_overlay.cpp
   src/motion/deformation_gradients.cpp
   src/motion/motion_distance.cpp
   src/motion/rigid_parts.cpp
@@ -42,6 +44,8 @@ add_library(retarget2d_core
   src/motion/corrected_skeleton.cpp
   src/motion/skeleton_tracks.cpp
   src/motion/motion_joints.cpp
+  src/matching/body_plan.cpp
+  src/matching/match_skeletons.cpp
 )
 add_library(retarget2d::core ALIAS retarget2d_core)
 target_include_directories(retarget2d_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -56,5 +60,5 @@ set_source_files_properties(src/mesh/triangulate_outline.cpp PROPERTIES COMPILE_
 target_link_libraries(retarget2d_core PRIVATE CGAL::CGAL)
 
 add_executable(retarget2d cli/main.cpp cli/mesh_command.cpp cli/skeleton_command.cpp cli/draw_command.cpp
-  cli/joints_command.cpp)
+  cli/joints_command.cpp cli/match_command.cpp)
 target_link_libraries(retarget2d PRIVATE retarget2d::core CLI11::CLI11 nlohmann_json::nlohmann_json retarget2d_warnings)

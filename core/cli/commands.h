@@ -49,4 +49,11 @@ struct JointsArgs {
 };
 int joints_command(const JointsArgs& args);
 
+struct MatchArgs {
+  std::string reference, target, output, overlay, pairs, matcher = "default";
+  double eta = 0.5, gamma = 0.5;
+  bool json = false;
+};
+int match_command(const MatchArgs& args);
+
 } // namespace retarget2d::cli

@@ -83,6 +83,24 @@ int main(int argc, char** argv) {
   joints_cmd->add_option("--skeleton", joints.skeleton, "a skeleton JSON to correct instead of the extracted one");
   joints_cmd->add_flag("--json", joints.json, "print a one-object summary on stdout");
 
+  cli::MatchArgs match;
+  CLI::App* match_cmd = app.add_subcommand("match", "skeleton correspondence between a reference and a target");
+  match_cmd->add_option("REFERENCE", match.reference, "image, mesh, SEQUENCE folder or skeleton JSON")->required();
+  match_cmd->add_option("TARGET", match.target, "image, mesh, SEQUENCE folder or skeleton JSON")->required();
+  match_cmd->add_option("-o,--output", match.output, "retarget2d.match/1 JSON to write")->required();
+  match_cmd->add_option("--matcher", match.matcher, "default (the paper's own matcher is still to come)")
+      ->default_val(match.matcher)
+      ->check(CLI::IsMember({"default"}));
+  match_cmd->add_option("--eta", match.eta, "weight of the paper's step 1 (bone angles) in each pair's score")
+      ->default_val(match.eta)
+      ->check(CLI::Range(0.0, 1.0));
+  match_cmd->add_option("--gamma", match.gamma, "weight of the paper's step 2 (bone lengths)")
+      ->default_val(match.gamma)
+      ->check(CLI::Range(0.0, 1.0));
+  match_cmd->add_option("--pairs", match.pairs, "correspondences given by hand (retarget2d.pairs/1 JSON)");
+  match_cmd->add_option("--overlay", match.overlay, "PNG of both characters with the matched pairs");
+  match_cmd->add_flag("--json", match.json, "print a one-object summary on stdout");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -101,6 +119,7 @@ int main(int argc, char** argv) {
     if (*cast_cmd) return cli::cast_command(cast);
     if (*motion_cmd) return cli::motion_command(motion);
     if (*joints_cmd) return cli::joints_command(joints);
+    if (*match_cmd) return cli::match_command(match);
   } catch (const InputError& e) {
     std::cerr << "retarget2d: " << e.what() << "\n";
     return 2;

@@ -9,3 +9,7 @@ target_compile_definitions(bench_skeleton PRIVATE RETARGET2D_SOURCE_DIR="${PROJE
 
 add_executable(bench_motion bench_motion.cpp)
 target_link_libraries(bench_motion PRIVATE retarget2d_test_support retarget2d_warnings)
+
+# Not a benchmark: the matching accuracy table (README), scored as ../shared/tools/match_accuracy.py does.
+add_executable(match_table match_table.cpp)
+target_link_libraries(match_table PRIVATE retarget2d_test_support nlohmann_json::nlohmann_json retarget2d_warnings)

@@ -31,7 +31,8 @@ double peak_mib() {
 
 int main() {
   const DrawnCharacter horse = draw_character(animal_anatomy("horse"), 2000);
-  std::printf("%10s %8s %12s %10s %12s %10s\n", "triangles", "frames", "gradients+D", "goal", "whole_stage", "peak_MiB");
+  std::printf("%10s %8s %12s %10s %12s %10s\n", "triangles", "frames", "gradients+D", "goal", "whole_stage",
+              "peak_MiB");
   for (const int wanted : {10000, 100000}) {
     MeshOptions mo;
     mo.triangles = wanted;

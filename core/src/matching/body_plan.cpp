@@ -1,0 +1,292 @@
+#include "retarget2d/matching/body_plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <queue>
+
+namespace retarget2d {
+namespace {
+
+// A leg heads away from the trunk within about 63 degrees of the ground direction (a galloping foreleg
+// reaches forward).
+constexpr double kLegCos = 0.45;
+
+struct Link {
+  int to, bone;
+  double length;
+};
+
+struct Graph {
+  std::vector<std::vector<Link>> next;
+  std::vector<double> bone_r; // mean half-thickness of each bone
+  explicit Graph(const Skeleton& s) : next(s.nodes.size()), bone_r(s.bones.size(), 0.0) {
+    std::map<int, int> index;
+    for (size_t n = 0; n < s.nodes.size(); ++n) index[s.nodes[n].id] = static_cast<int>(n);
+    for (size_t b = 0; b < s.bones.size(); ++b) {
+      const auto& bone = s.bones[b];
+      const int a = index.at(bone.from), c = index.at(bone.to);
+      const double len = std::max(bone_length(bone), 1e-9);
+      next[static_cast<size_t>(a)].push_back({c, static_cast<int>(b), len});
+      next[static_cast<size_t>(c)].push_back({a, static_cast<int>(b), len});
+      bone_r[b] = bone.radius.size() > 0
+                      ? bone.radius.mean()
+                      : 0.5 * (s.nodes[static_cast<size_t>(a)].radius + s.nodes[static_cast<size_t>(c)].radius);
+    }
+  }
+  // Shortest paths from `from` over the bones (restricted to nodes `allowed` when given): distance and the
+  // previous node of each.
+  void paths(int from, std::vector<double>& dist, std::vector<int>& prev,
+             const std::vector<bool>* allowed = nullptr) const {
+    dist.assign(next.size(), std::numeric_limits<double>::infinity());
+    prev.assign(next.size(), -1);
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    dist[static_cast<size_t>(from)] = 0;
+    queue.push({0, from});
+    while (!queue.empty()) {
+      const auto [d, n] = queue.top();
+      queue.pop();
+      if (d > dist[static_cast<size_t>(n)]) continue;
+      for (const Link& l : next[static_cast<size_t>(n)]) {
+        if (allowed && !(*allowed)[static_cast<size_t>(l.to)]) continue;
+        if (d + l.length < dist[static_cast<size_t>(l.to)]) {
+          dist[static_cast<size_t>(l.to)] = d + l.length, prev[static_cast<size_t>(l.to)] = n;
+          queue.push({d + l.length, l.to});
+        }
+      }
+    }
+  }
+};
+
+Eigen::Vector2d at(const Skeleton& s, int n) {
+  return {s.nodes[static_cast<size_t>(n)].x, s.nodes[static_cast<size_t>(n)].y};
+}
+
+} // namespace
+
+BodyPlan body_plan(const Skeleton& s) {
+  BodyPlan plan;
+  const int N = static_cast<int>(s.nodes.size());
+  plan.role.assign(static_cast<size_t>(N), Role::Other);
+  plan.frame = Eigen::MatrixX2d::Zero(N, 2);
+  if (N == 0) return plan;
+  const Graph g(s);
+  double R = 0;
+  for (const double r : g.bone_r) R = std::max(R, r);
+  for (const auto& b : s.bones)
+    if (b.radius.size() > 0) R = std::max(R, b.radius.maxCoeff());
+
+  // One end of the skeleton seen from a candidate trunk: where its path reaches the trunk, how long and how
+  // thick that path is, and where the end lies.
+  struct Limb {
+    int end = 0, attach = 0;
+    double length = 0, r = 0;
+  };
+  auto limbs_of = [&](const std::vector<int>& trunk) {
+    std::vector<bool> on(static_cast<size_t>(N), false);
+    for (const int t : trunk) on[static_cast<size_t>(t)] = true;
+    std::vector<Limb> out;
+    std::vector<double> dist;
+    std::vector<int> prev;
+    for (int e = 0; e < N; ++e) {
+      if (on[static_cast<size_t>(e)] || g.next[static_cast<size_t>(e)].size() != 1) continue;
+      g.paths(e, dist, prev);
+      int attach = -1;
+      for (const int t : trunk)
+        if (std::isfinite(dist[static_cast<size_t>(t)]) &&
+            (attach < 0 || dist[static_cast<size_t>(t)] < dist[static_cast<size_t>(attach)]))
+          attach = t;
+      if (attach < 0) continue;
+      Limb l{e, attach, dist[static_cast<size_t>(attach)], 0};
+      double weighted = 0;
+      for (int n = attach; n != e && n >= 0;) {
+        // walk back towards e along the shortest-path tree rooted at e
+        const int p = prev[static_cast<size_t>(n)];
+        for (const Link& k : g.next[static_cast<size_t>(n)])
+          if (k.to == p) weighted += k.length * g.bone_r[static_cast<size_t>(k.bone)];
+        n = p;
+      }
+      l.r = l.length > 0 ? weighted / l.length : 0;
+      out.push_back(l);
+    }
+    return out;
+  };
+
+  // Candidate trunks: the paths between two junctions (without two junctions, between any two nodes).
+  std::vector<int> junctions;
+  for (int n = 0; n < N; ++n)
+    if (g.next[static_cast<size_t>(n)].size() >= 3) junctions.push_back(n);
+  if (junctions.size() < 2) {
+    junctions.clear();
+    for (int n = 0; n < N; ++n) junctions.push_back(n);
+  }
+  double size = 1;
+  {
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+    for (const auto& nd : s.nodes)
+      x0 = std::min(x0, nd.x), x1 = std::max(x1, nd.x), y0 = std::min(y0, nd.y), y1 = std::max(y1, nd.y);
+    size = std::max({1e-9, x1 - x0, y1 - y0});
+  }
+
+  // The structural model, scored for a trunk and a ground side: legs are ends whose path from the trunk is
+  // at least 0.3 trunk lengths and heads away from it across, to the ground side; a quadruped has legs at
+  // both ends of its trunk, and a trunk is thick (the mean of r - R/2 along it) and long. Upright drawings
+  // (image y down) win near-ties.
+  struct Candidate {
+    double score = -INFINITY;
+    std::vector<int> trunk;
+    Eigen::Vector2d down = Eigen::Vector2d::UnitY();
+  };
+  auto evaluate = [&](const std::vector<int>& trunk, const Eigen::Vector2d& down) {
+    const Eigen::Vector2d a = at(s, trunk.front()), b = at(s, trunk.back());
+    const double L = std::max((b - a).norm(), 0.05 * size);
+    const Eigen::Vector2d u =
+        (b - a).norm() > 1e-9 ? Eigen::Vector2d((b - a) / (b - a).norm()) : Eigen::Vector2d::UnitX();
+    double thick = 0, length = 0;
+    for (size_t k = 1; k < trunk.size(); ++k)
+      for (const Link& l : g.next[static_cast<size_t>(trunk[k])])
+        if (l.to == trunk[k - 1])
+          thick += l.length * (g.bone_r[static_cast<size_t>(l.bone)] - 0.5 * R), length += l.length;
+    thick = length > 0 && R > 0 ? thick / (R * length) : 0;
+    int at_a = 0, at_b = 0;
+    for (const Limb& l : limbs_of(trunk)) {
+      const Eigen::Vector2d reach = at(s, l.end) - at(s, l.attach);
+      if (l.length < 0.3 * L || reach.norm() < 1e-9 || down.dot(reach) / reach.norm() < kLegCos) continue;
+      const double x = (at(s, l.attach) - a).dot(u) / L;
+      (x < 0.5 ? at_a : at_b) += 1;
+    }
+    return std::min(at_a, 2) + std::min(at_b, 2) + (at_a > 0 && at_b > 0 ? 2.0 : 0.0) + 2 * thick + 0.5 * L / size +
+           (down.y() > 0 ? 0.3 : 0.0);
+  };
+  Candidate best, runner_up;
+  std::vector<double> dist;
+  std::vector<int> prev;
+  for (const int a : junctions) {
+    g.paths(a, dist, prev);
+    for (const int b : junctions) {
+      if (b <= a || !std::isfinite(dist[static_cast<size_t>(b)])) continue;
+      std::vector<int> trunk;
+      for (int n = b; n != -1; n = prev[static_cast<size_t>(n)]) trunk.push_back(n);
+      std::reverse(trunk.begin(), trunk.end());
+      const Eigen::Vector2d d = at(s, trunk.back()) - at(s, trunk.front());
+      const Eigen::Vector2d across =
+          d.norm() > 1e-9 ? Eigen::Vector2d(-d.y() / d.norm(), d.x() / d.norm()) : Eigen::Vector2d::UnitY();
+      for (const Eigen::Vector2d& down : {across, Eigen::Vector2d(-across)}) {
+        const double score = evaluate(trunk, down);
+        if (score > best.score)
+          runner_up = best, best = {score, trunk, down};
+        else if (score > runner_up.score)
+          runner_up = {score, trunk, down};
+      }
+    }
+  }
+  if (best.trunk.empty()) best.trunk = {0};
+  plan.trunk = best.trunk;
+  plan.down = best.down;
+  const double side_margin = std::isfinite(runner_up.score) ? std::min(1.0, (best.score - runner_up.score) / 2) : 1.0;
+
+  Eigen::Vector2d a = at(s, plan.trunk.front()), b = at(s, plan.trunk.back());
+  const double L = std::max((b - a).norm(), 0.05 * size);
+  Eigen::Vector2d u = (b - a).norm() > 1e-9 ? Eigen::Vector2d((b - a) / (b - a).norm()) : Eigen::Vector2d::UnitX();
+  std::vector<Limb> limbs = limbs_of(plan.trunk);
+  auto along = [&](int node) { return (at(s, node) - a).dot(u) / L; };
+  auto leg_shaped = [&](const Limb& l) {
+    const Eigen::Vector2d reach = at(s, l.end) - at(s, l.attach);
+    return l.length >= 0.3 * L && reach.norm() > 1e-9 && plan.down.dot(reach) / reach.norm() >= kLegCos;
+  };
+  // Feet stand on the ground: of the leg-shaped ends at each half of the trunk, those that drop less than
+  // half as far as the lowest of them (a tail hanging down, a grazing head) are no feet.
+  auto drop = [&](const Limb& l) { return (at(s, l.end) - at(s, l.attach)).dot(plan.down); };
+  double lowest[2] = {0, 0};
+  auto find_lowest = [&] {
+    lowest[0] = lowest[1] = 0;
+    for (const Limb& l : limbs)
+      if (leg_shaped(l)) lowest[along(l.attach) >= 0.5] = std::max(lowest[along(l.attach) >= 0.5], drop(l));
+  };
+  find_lowest();
+  auto is_leg = [&](const Limb& l) { return leg_shaped(l) && drop(l) >= 0.5 * lowest[along(l.attach) >= 0.5]; };
+
+  // A head or tail reaches out beyond its end of the trunk (a hump or a mane rises from the middle).
+  auto beyond = [&](const Limb& l, bool at_b) { return at_b ? along(l.end) > 0.75 : along(l.end) < 0.25; };
+
+  // Head against tail: at each end of the trunk, the biggest end that is no leg, by length * r^2 (neck and
+  // head are thicker than a tail); the head side is the front.
+  auto headness = [&](bool at_b) {
+    double top = 0;
+    for (const Limb& l : limbs) {
+      if (is_leg(l) || !beyond(l, at_b)) continue;
+      top = std::max(top, l.length * l.r * l.r);
+    }
+    return top;
+  };
+  const double head_b = headness(true), head_a = headness(false);
+  if (head_a > head_b) { // the head is at the trunk's first node: turn the trunk round
+    std::reverse(plan.trunk.begin(), plan.trunk.end());
+    std::swap(a, b);
+    u = -u;
+    find_lowest();
+  }
+  const double head_margin = std::abs(head_a - head_b) / std::max(1e-12, head_a + head_b);
+  plan.hind = a, plan.front = b;
+  plan.confidence = 0.5 * (side_margin + head_margin);
+  for (int k = 0; k < N; ++k) plan.frame.row(k) << along(k), (at(s, k) - a).dot(plan.down) / L;
+
+  // Roles and tips. Each end's path from the trunk takes the end's role (a path shared by two ends, a leg
+  // and a tail say, takes the first role given, legs first).
+  for (const int t : plan.trunk) plan.role[static_cast<size_t>(t)] = Role::Trunk;
+  int head = -1, tail = -1;
+  for (size_t i = 0; i < limbs.size(); ++i) {
+    const Limb& l = limbs[i];
+    if (is_leg(l)) {
+      const double x = plan.trunk.size() > 1 ? along(l.attach) : along(l.end);
+      (x >= 0.5 ? plan.front_feet : plan.hind_feet).push_back(l.end);
+      continue;
+    }
+    const double big = l.length * l.r * l.r;
+    auto bigger = [&](int other) {
+      return other < 0 || big > limbs[static_cast<size_t>(other)].length * limbs[static_cast<size_t>(other)].r *
+                                    limbs[static_cast<size_t>(other)].r;
+    };
+    if (beyond(l, true) && bigger(head)) head = static_cast<int>(i);
+    if (beyond(l, false) && (tail < 0 || l.length > limbs[static_cast<size_t>(tail)].length))
+      tail = static_cast<int>(i);
+  }
+  auto mark = [&](int end, int attach, Role role) {
+    std::vector<double> d;
+    std::vector<int> p;
+    g.paths(end, d, p);
+    for (int n = attach; n >= 0 && n != end; n = p[static_cast<size_t>(n)])
+      if (plan.role[static_cast<size_t>(n)] == Role::Other) plan.role[static_cast<size_t>(n)] = role;
+    if (plan.role[static_cast<size_t>(end)] == Role::Other) plan.role[static_cast<size_t>(end)] = role;
+  };
+  for (const int f : plan.front_feet)
+    for (const Limb& l : limbs)
+      if (l.end == f) mark(f, l.attach, Role::FrontLeg);
+  for (const int f : plan.hind_feet)
+    for (const Limb& l : limbs)
+      if (l.end == f) mark(f, l.attach, Role::HindLeg);
+  if (head >= 0) {
+    // The head is the biggest limb at the front; its tip is the muzzle, the end of that head whose last bone
+    // is thickest (length * r^2): ears, horns and antlers end in thin bones.
+    const int attach = limbs[static_cast<size_t>(head)].attach;
+    double top = -1;
+    for (const Limb& l : limbs) {
+      if (is_leg(l) || l.attach != attach || !beyond(l, true)) continue;
+      const Link& last = g.next[static_cast<size_t>(l.end)].front();
+      const double r = g.bone_r[static_cast<size_t>(last.bone)], big = last.length * r * r;
+      if (big > top) top = big, plan.head_tip = l.end;
+    }
+    mark(plan.head_tip, attach, Role::Head);
+  }
+  if (tail >= 0)
+    plan.tail_tip = limbs[static_cast<size_t>(tail)].end,
+    mark(plan.tail_tip, limbs[static_cast<size_t>(tail)].attach, Role::Tail);
+  auto by_along = [&](int x, int y) { return plan.frame(x, 0) < plan.frame(y, 0); };
+  std::sort(plan.front_feet.begin(), plan.front_feet.end(), by_along);
+  std::sort(plan.hind_feet.begin(), plan.hind_feet.end(), by_along);
+  return plan;
+}
+
+} // namespace retarget2d

@@ -1,0 +1,240 @@
+#include "retarget2d/matching/match_skeletons.h"
+
+#include "retarget2d/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <queue>
+
+namespace retarget2d {
+namespace {
+
+// Index by node id, neighbours and bone lengths of one skeleton.
+struct Tree {
+  const Skeleton& s;
+  std::map<int, int> index;
+  std::vector<std::vector<std::pair<int, double>>> next; // (node index, bone length)
+  std::vector<std::vector<int>> bones;                   // bone indices at each node
+  double longest = 0;
+  explicit Tree(const Skeleton& sk) : s(sk), next(sk.nodes.size()), bones(sk.nodes.size()) {
+    for (size_t n = 0; n < s.nodes.size(); ++n) index[s.nodes[n].id] = static_cast<int>(n);
+    for (size_t b = 0; b < s.bones.size(); ++b) {
+      const int a = index.at(s.bones[b].from), c = index.at(s.bones[b].to);
+      const double len = bone_length(s.bones[b]);
+      next[static_cast<size_t>(a)].push_back({c, len});
+      next[static_cast<size_t>(c)].push_back({a, len});
+      bones[static_cast<size_t>(a)].push_back(static_cast<int>(b));
+      bones[static_cast<size_t>(c)].push_back(static_cast<int>(b));
+      longest = std::max(longest, len);
+    }
+  }
+  // Shortest path from `from` to the nearest node flagged in `goal`, as node indices from `from`.
+  std::vector<int> path_to(int from, const std::vector<bool>& goal) const {
+    std::vector<double> dist(next.size(), std::numeric_limits<double>::infinity());
+    std::vector<int> prev(next.size(), -1);
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    dist[static_cast<size_t>(from)] = 0;
+    queue.push({0, from});
+    while (!queue.empty()) {
+      const auto [d, n] = queue.top();
+      queue.pop();
+      if (d > dist[static_cast<size_t>(n)]) continue;
+      if (goal[static_cast<size_t>(n)] && n != from) {
+        std::vector<int> path;
+        for (int k = n; k != -1; k = prev[static_cast<size_t>(k)]) path.push_back(k);
+        std::reverse(path.begin(), path.end());
+        return path;
+      }
+      for (const auto& [m, len] : next[static_cast<size_t>(n)])
+        if (d + len < dist[static_cast<size_t>(m)])
+          dist[static_cast<size_t>(m)] = d + len, prev[static_cast<size_t>(m)] = n, queue.push({d + len, m});
+    }
+    return {from};
+  }
+  // Directions in which the bones leave node n, as angles in the body frame (along, across), degrees.
+  std::vector<double> leaving(int n, const BodyPlan& plan) const {
+    const auto& node = s.nodes[static_cast<size_t>(n)];
+    const Eigen::Vector2d u = (plan.front - plan.hind).norm() > 1e-9
+                                  ? Eigen::Vector2d((plan.front - plan.hind).normalized())
+                                  : Eigen::Vector2d::UnitX();
+    std::vector<double> out;
+    for (const int b : bones[static_cast<size_t>(n)]) {
+      const auto& path = s.bones[static_cast<size_t>(b)].path;
+      const bool forward = s.bones[static_cast<size_t>(b)].from == node.id;
+      const Eigen::Index k = std::min<Eigen::Index>(path.rows() - 1, std::max<Eigen::Index>(1, path.rows() / 4));
+      const Eigen::Vector2d d =
+          path.row(forward ? k : path.rows() - 1 - k).transpose() - Eigen::Vector2d(node.x, node.y);
+      out.push_back(std::atan2(d.dot(plan.down), d.dot(u)) * 180 / M_PI);
+    }
+    return out;
+  }
+  double length_sum(int n) const {
+    double sum = 0;
+    for (const auto& [m, len] : next[static_cast<size_t>(n)]) sum += len;
+    return longest > 0 ? sum / longest : 0;
+  }
+};
+
+double angle_gap(double a, double b) {
+  const double d = std::fmod(std::abs(a - b), 360.0);
+  return std::min(d, 360 - d);
+}
+
+// The paper's step 1 (eqs. 4 to 6): the share of the reference node's bones whose leaving angle has a
+// partner among the target node's within 50 degrees, lines paired greedily by smallest difference.
+double angular_agreement(std::vector<double> a, std::vector<double> b) {
+  if (a.empty()) return b.empty() ? 1.0 : 0.0;
+  int agree = 0;
+  while (!a.empty() && !b.empty()) {
+    double best = INFINITY;
+    size_t i = 0, j = 0;
+    for (size_t x = 0; x < a.size(); ++x)
+      for (size_t y = 0; y < b.size(); ++y)
+        if (angle_gap(a[x], b[y]) < best) best = angle_gap(a[x], b[y]), i = x, j = y;
+    if (best >= 50) break;
+    ++agree;
+    a.erase(a.begin() + static_cast<long>(i)), b.erase(b.begin() + static_cast<long>(j));
+  }
+  return agree / static_cast<double>(agree + a.size());
+}
+
+} // namespace
+
+SkeletonMatch match_skeletons(const Skeleton& reference, const Skeleton& target, const MatchOptions& o) {
+  SkeletonMatch out;
+  out.reference_plan = body_plan(reference);
+  out.target_plan = body_plan(target);
+  const BodyPlan &P = out.reference_plan, &Q = out.target_plan;
+  const Tree A(reference), B(target);
+  const size_t na = reference.nodes.size(), nb = target.nodes.size();
+  std::vector<int> partner(na, -1);
+  std::vector<bool> taken(nb, false);
+  auto add = [&](int r, int t) {
+    if (r < 0 || t < 0 || partner[static_cast<size_t>(r)] >= 0 || taken[static_cast<size_t>(t)]) return false;
+    partner[static_cast<size_t>(r)] = t, taken[static_cast<size_t>(t)] = true;
+    return true;
+  };
+
+  // By hand first.
+  for (const auto& [r, t] : o.fixed) {
+    if (!A.index.count(r)) throw InputError("pairs: the reference has no node " + std::to_string(r));
+    if (!B.index.count(t)) throw InputError("pairs: the target has no node " + std::to_string(t));
+    add(A.index.at(r), B.index.at(t));
+  }
+
+  // Tips, role to role; feet in order along the trunk, or each to the nearest along it when the counts differ.
+  add(P.head_tip, Q.head_tip);
+  add(P.tail_tip, Q.tail_tip);
+  auto feet = [&](const std::vector<int>& x, const std::vector<int>& y) {
+    if (x.size() == y.size()) {
+      for (size_t k = 0; k < x.size(); ++k) add(x[k], y[k]);
+      return;
+    }
+    const auto& few = x.size() < y.size() ? x : y;
+    const auto& many = x.size() < y.size() ? y : x;
+    const BodyPlan& pf = x.size() < y.size() ? P : Q;
+    const BodyPlan& pm = x.size() < y.size() ? Q : P;
+    for (const int f : few) {
+      int best = -1;
+      for (const int m : many)
+        if (best < 0 || std::abs(pm.frame(m, 0) - pf.frame(f, 0)) < std::abs(pm.frame(best, 0) - pf.frame(f, 0))) {
+          const bool free = x.size() < y.size() ? !taken[static_cast<size_t>(m)] : partner[static_cast<size_t>(m)] < 0;
+          if (free) best = m;
+        }
+      if (best >= 0) x.size() < y.size() ? add(f, best) : add(best, f);
+    }
+  };
+  feet(P.front_feet, Q.front_feet);
+  feet(P.hind_feet, Q.hind_feet);
+  add(P.trunk.front(), Q.trunk.front());
+  add(P.trunk.back(), Q.trunk.back());
+
+  // Along each matched limb, from its tip to the trunk, nodes by normalised length.
+  std::vector<bool> trunk_a(na, false), trunk_b(nb, false);
+  for (const int t : P.trunk) trunk_a[static_cast<size_t>(t)] = true;
+  for (const int t : Q.trunk) trunk_b[static_cast<size_t>(t)] = true;
+  auto positions = [](const Tree& T, const std::vector<int>& path) {
+    std::vector<double> at(path.size(), 0.0);
+    for (size_t k = 1; k < path.size(); ++k)
+      for (const auto& [m, len] : T.next[static_cast<size_t>(path[k - 1])])
+        if (m == path[k]) {
+          at[k] = at[k - 1] + len;
+          break;
+        }
+    for (double& x : at) x /= std::max(at.back(), 1e-12);
+    return at;
+  };
+  auto along_chains = [&](const std::vector<int>& x, const std::vector<int>& y, double tolerance) {
+    const std::vector<double> px = positions(A, x), py = positions(B, y);
+    size_t from = 0;
+    for (size_t i = 1; i + 1 < x.size(); ++i) {
+      int best = -1;
+      for (size_t j = std::max<size_t>(1, from); j + 1 < y.size(); ++j)
+        if (!taken[static_cast<size_t>(y[j])] && std::abs(py[j] - px[i]) <= tolerance &&
+            (best < 0 || std::abs(py[j] - px[i]) < std::abs(py[static_cast<size_t>(best)] - px[i])))
+          best = static_cast<int>(j);
+      if (best >= 0 && add(x[i], y[static_cast<size_t>(best)])) from = static_cast<size_t>(best) + 1;
+    }
+  };
+  const std::vector<std::pair<int, int>> tips = [&] {
+    std::vector<std::pair<int, int>> v;
+    for (size_t r = 0; r < na; ++r)
+      if (partner[r] >= 0 && A.next[r].size() == 1) v.emplace_back(static_cast<int>(r), partner[r]);
+    return v;
+  }();
+  for (const auto& [r, t] : tips) along_chains(A.path_to(r, trunk_a), B.path_to(t, trunk_b), 0.3);
+  along_chains(P.trunk, Q.trunk, 0.2);
+
+  // What is left, within its role, nearest in the body frame.
+  struct Candidate {
+    double d;
+    int r, t;
+  };
+  std::vector<Candidate> rest;
+  for (size_t r = 0; r < na; ++r) {
+    if (partner[r] >= 0) continue;
+    for (size_t t = 0; t < nb; ++t) {
+      if (taken[t] || P.role[r] != Q.role[t]) continue;
+      const double d = (P.frame.row(static_cast<Eigen::Index>(r)) - Q.frame.row(static_cast<Eigen::Index>(t))).norm();
+      if (d <= 0.25) rest.push_back({d, static_cast<int>(r), static_cast<int>(t)});
+    }
+  }
+  std::sort(rest.begin(), rest.end(), [](const Candidate& x, const Candidate& y) { return x.d < y.d; });
+  for (const auto& c : rest) add(c.r, c.t);
+
+  // Scores and confidence of every pair.
+  const double plans = std::sqrt(std::max(0.0, P.confidence) * std::max(0.0, Q.confidence));
+  for (size_t r = 0; r < na; ++r) {
+    const int t = partner[r];
+    if (t < 0) continue;
+    NodePair p;
+    p.reference = reference.nodes[r].id, p.target = target.nodes[static_cast<size_t>(t)].id;
+    p.step1 = 1 + 4 * angular_agreement(A.leaving(static_cast<int>(r), P), B.leaving(t, Q));
+    p.step2 = 1 + 4 * std::exp(-3 * std::abs(A.length_sum(static_cast<int>(r)) - B.length_sum(t)));
+    p.score = o.eta * p.step1 + o.gamma * p.step2;
+    const double d = (P.frame.row(static_cast<Eigen::Index>(r)) - Q.frame.row(t)).norm();
+    p.confidence = (0.5 + 0.5 * plans) * std::exp(-d * d / (2 * 0.35 * 0.35)) *
+                   (P.role[r] == Q.role[static_cast<size_t>(t)] ? 1.0 : 0.6);
+    out.pairs.push_back(p);
+    out.confidence += p.confidence;
+    out.measure_c += p.score;
+  }
+  if (!out.pairs.empty()) out.confidence /= static_cast<double>(out.pairs.size());
+  out.measure_c /= 5.0 * std::max<size_t>(1, na);
+
+  // Unmatched target nodes follow the nearest matched node joined to them (paper 2.4).
+  std::vector<bool> matched(nb, false);
+  for (size_t t = 0; t < nb; ++t) matched[t] = taken[t];
+  for (size_t t = 0; t < nb; ++t) {
+    if (matched[t]) continue;
+    const std::vector<int> path = B.path_to(static_cast<int>(t), matched);
+    if (path.size() > 1)
+      out.followers.emplace_back(target.nodes[t].id, target.nodes[static_cast<size_t>(path.back())].id);
+  }
+  return out;
+}
+
+} // namespace retarget2d

@@ -1,0 +1,147 @@
+// The matching accuracy table: for every public pair of ../shared/data/landmarks/pairs.json, the share of
+// landmarks matched right by the default matcher, scored exactly as ../shared/tools/match_accuracy.py does
+// (the reference node nearest each landmark, within 8 % of the reference's size, must be matched to a
+// target node whose nearest target landmark is of the same kind and within 10 % of the target's size; a
+// kind counts at most as often as both characters have it), with the match's confidence and the paper's
+// measure C. Also the project's six pairs (horse to camel, goat, deer; panther to cat, lion, wolf).
+//   match_table [DATA]
+#include "retarget2d/image/foreground_mask.h"
+#include "retarget2d/image/read_image.h"
+#include "retarget2d/matching/match_skeletons.h"
+#include "retarget2d/skeleton/skeleton_from_mask.h"
+#include "retarget2d/synth/animals.h"
+#include "retarget2d/synth/character.h"
+#include "support/test_support.h"
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+
+using namespace retarget2d;
+
+namespace {
+
+struct Landmarks {
+  std::vector<std::pair<std::string, Eigen::Vector2d>> items; // (kind, point): head, tail, front, hind
+};
+
+struct Side {
+  Skeleton skeleton;
+  Landmarks marks;
+  double size = 1;
+};
+
+Landmarks from_json(const nlohmann::json& v) {
+  Landmarks l;
+  auto point = [&](const nlohmann::json& j, const std::string& kind) {
+    if (j.is_array() && j.size() == 2 && j[0].is_number())
+      l.items.push_back({kind, {j[0].get<double>(), j[1].get<double>()}});
+  };
+  point(v["head_tip"], "head");
+  point(v["tail_tip"], "tail");
+  for (const auto& p : v["front_hooves"]) point(p, "front");
+  for (const auto& p : v["hind_hooves"]) point(p, "hind");
+  return l;
+}
+
+Side side_of(const cv::Mat& mask, const Landmarks& marks) {
+  const cv::Rect box = cv::boundingRect(mask);
+  return {skeleton_from_mask(mask), marks, static_cast<double>(std::max(box.width, box.height) - 1)};
+}
+
+// (right, reachable) as match_accuracy.py's score().
+std::pair<int, int> score(const SkeletonMatch& m, const Side& ref, const Side& tgt) {
+  std::map<int, int> partner;
+  for (const auto& p : m.pairs) partner[p.reference] = p.target;
+  std::map<std::string, std::pair<int, int>> kinds;
+  for (const auto& [kind, pt] : ref.marks.items) {
+    auto& k = kinds[kind];
+    ++k.first;
+    const Skeleton::Node* best = nullptr;
+    for (const auto& n : ref.skeleton.nodes)
+      if (!best || (Eigen::Vector2d(n.x, n.y) - pt).norm() < (Eigen::Vector2d(best->x, best->y) - pt).norm()) best = &n;
+    if (!best || (Eigen::Vector2d(best->x, best->y) - pt).norm() > 0.08 * ref.size || !partner.count(best->id))
+      continue;
+    const Skeleton::Node& q = node(tgt.skeleton, partner[best->id]);
+    const std::pair<std::string, Eigen::Vector2d>* near = nullptr;
+    for (const auto& it : tgt.marks.items)
+      if (!near || (it.second - Eigen::Vector2d(q.x, q.y)).norm() < (near->second - Eigen::Vector2d(q.x, q.y)).norm())
+        near = &it;
+    if (near && near->first == kind && (near->second - Eigen::Vector2d(q.x, q.y)).norm() <= 0.10 * tgt.size) ++k.second;
+  }
+  int right = 0, reach = 0;
+  for (const auto& [kind, k] : kinds) {
+    int can = 0;
+    for (const auto& it : tgt.marks.items) can += it.first == kind;
+    can = std::min(k.first, can);
+    reach += can, right += std::min(k.second, can);
+  }
+  return {right, reach};
+}
+
+void row(const std::string& a, const std::string& b, const Side& ref, const Side& tgt, int& right, int& reach) {
+  const SkeletonMatch m = match_skeletons(ref.skeleton, tgt.skeleton);
+  const auto [r, n] = score(m, ref, tgt);
+  right += r, reach += n;
+  std::printf("%-28s %-28s %3d/%-3d %6.1f %%   confidence %.2f   C %.1f %%\n", a.c_str(), b.c_str(), r, n,
+              n ? 100.0 * r / n : 0.0, m.confidence, 100 * m.measure_c);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  const auto found = argc > 1 ? std::optional<std::string>(argv[1]) : test::shared_data();
+  int right = 0, reach = 0;
+  std::printf("default matcher, the project's six pairs\n");
+  auto drawn = [](const std::string& animal) {
+    const DrawnCharacter c = draw_character(animal_anatomy(animal), 1000);
+    cv::Mat mask;
+    cv::extractChannel(c.image, mask, 3);
+    Landmarks l;
+    l.items.push_back({"head", c.head_tip});
+    if (std::find(c.hidden.begin(), c.hidden.end(), "tail_tip") == c.hidden.end())
+      l.items.push_back({"tail", c.tail_tip});
+    for (const auto& p : c.front_hooves) l.items.push_back({"front", p});
+    for (const auto& p : c.hind_hooves) l.items.push_back({"hind", p});
+    return side_of(mask > 127, l);
+  };
+  for (const auto& [a, b] : std::vector<std::pair<std::string, std::string>>{{"horse", "camel"},
+                                                                             {"horse", "goat"},
+                                                                             {"horse", "deer"},
+                                                                             {"panther", "cat"},
+                                                                             {"panther", "lion"},
+                                                                             {"panther", "wolf"}})
+    row(a, b, drawn(a), drawn(b), right, reach);
+  std::printf("six pairs: %d/%d = %.3f\n\n", right, reach, reach ? static_cast<double>(right) / reach : 0.0);
+  if (!found) {
+    std::printf("public pairs: skipped (no ../shared/data)\n");
+    return 0;
+  }
+  const std::string data = *found;
+  nlohmann::json marks, pairs;
+  std::ifstream(data + "/landmarks/landmarks.json") >> marks;
+  std::ifstream(data + "/landmarks/pairs.json") >> pairs;
+  auto path = [&](const std::string& key) {
+    const std::string ds = key.substr(0, key.find('/')), rest = key.substr(key.find('/') + 1);
+    if (ds == "glid") return data + "/characters/glid/" + rest.substr(0, rest.find('/')) + "/image.png";
+    if (ds == "mpeg7") return data + "/silhouettes/mpeg7/" + rest;
+    return data + "/motion/sumner_gallop_2d/" + rest.substr(0, rest.find('/')) + "/image.png";
+  };
+  std::map<std::string, Side> sides;
+  auto side = [&](const std::string& key) -> const Side& {
+    if (!sides.count(key)) sides[key] = side_of(foreground_mask(read_image(path(key))).mask, from_json(marks[key]));
+    return sides[key];
+  };
+  right = reach = 0;
+  std::printf("default matcher, public pairs (../shared/data/landmarks)\n");
+  for (const auto& p : pairs) {
+    const std::string a = p[0], b = p[1];
+    if (!marks.contains(a) || !marks.contains(b)) continue;
+    row(a, b, side(a), side(b), right, reach);
+  }
+  std::printf("%d/%d landmarks right on the public pairs: %.3f\n", right, reach,
+              reach ? static_cast<double>(right) / reach : 0.0);
+}

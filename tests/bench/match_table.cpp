@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -52,10 +53,14 @@ Side side_of(const cv::Mat& mask, const Landmarks& marks) {
   return {skeleton_from_mask(mask), marks, static_cast<double>(std::max(box.width, box.height) - 1)};
 }
 
+// Confidence of every scored landmark's pair, right or wrong, for the ranking.
+std::vector<std::pair<double, bool>> ranked;
+
 // (right, reachable) as match_accuracy.py's score().
 std::pair<int, int> score(const SkeletonMatch& m, const Side& ref, const Side& tgt) {
   std::map<int, int> partner;
-  for (const auto& p : m.pairs) partner[p.reference] = p.target;
+  std::map<int, double> confidence;
+  for (const auto& p : m.pairs) partner[p.reference] = p.target, confidence[p.reference] = p.confidence;
   std::map<std::string, std::pair<int, int>> kinds;
   for (const auto& [kind, pt] : ref.marks.items) {
     auto& k = kinds[kind];
@@ -70,7 +75,9 @@ std::pair<int, int> score(const SkeletonMatch& m, const Side& ref, const Side& t
     for (const auto& it : tgt.marks.items)
       if (!near || (it.second - Eigen::Vector2d(q.x, q.y)).norm() < (near->second - Eigen::Vector2d(q.x, q.y)).norm())
         near = &it;
-    if (near && near->first == kind && (near->second - Eigen::Vector2d(q.x, q.y)).norm() <= 0.10 * tgt.size) ++k.second;
+    const bool right = near && near->first == kind && (near->second - Eigen::Vector2d(q.x, q.y)).norm() <= 0.10 * tgt.size;
+    k.second += right;
+    ranked.emplace_back(confidence[best->id], right);
   }
   int right = 0, reach = 0;
   for (const auto& [kind, k] : kinds) {
@@ -82,8 +89,13 @@ std::pair<int, int> score(const SkeletonMatch& m, const Side& ref, const Side& t
   return {right, reach};
 }
 
+double match_ms = 0;
+int matches = 0;
+
 void row(const std::string& a, const std::string& b, const Side& ref, const Side& tgt, int& right, int& reach) {
+  const auto t0 = std::chrono::steady_clock::now();
   const SkeletonMatch m = match_skeletons(ref.skeleton, tgt.skeleton);
+  match_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(), ++matches;
   const auto [r, n] = score(m, ref, tgt);
   right += r, reach += n;
   std::printf("%-28s %-28s %3d/%-3d %6.1f %%   confidence %.2f   C %.1f %%\n", a.c_str(), b.c_str(), r, n,
@@ -144,4 +156,14 @@ int main(int argc, char** argv) {
   }
   std::printf("%d/%d landmarks right on the public pairs: %.3f\n", right, reach,
               reach ? static_cast<double>(right) / reach : 0.0);
+  // How the confidence ranks them: the chance that a right landmark's pair is more confident than a wrong
+  // one's (0.5: no better than chance, 1: every wrong one below every right one).
+  double above = 0, both = 0;
+  for (const auto& [c, r] : ranked)
+    if (r)
+      for (const auto& [d, w] : ranked)
+        if (!w) above += c > d ? 1 : c == d ? 0.5 : 0, ++both;
+  std::printf("confidence ranks right above wrong with probability %.2f (%zu landmarks, all pairs)\n",
+              both ? above / both : 0.0, ranked.size());
+  std::printf("matching: %.2f ms per pair of skeletons (mean of %d)\n", match_ms / std::max(1, matches), matches);
 }

@@ -18,6 +18,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 
@@ -68,15 +69,24 @@ std::pair<int, int> score(const SkeletonMatch& m, const Side& ref, const Side& t
     const Skeleton::Node* best = nullptr;
     for (const auto& n : ref.skeleton.nodes)
       if (!best || (Eigen::Vector2d(n.x, n.y) - pt).norm() < (Eigen::Vector2d(best->x, best->y) - pt).norm()) best = &n;
-    if (!best || (Eigen::Vector2d(best->x, best->y) - pt).norm() > 0.08 * ref.size || !partner.count(best->id))
+    if (!best || (Eigen::Vector2d(best->x, best->y) - pt).norm() > 0.08 * ref.size || !partner.count(best->id)) {
+      if (std::getenv("DEBUG") && best)
+        std::printf("  %s: ref node %d (%.0f %.0f) %.0f px from it (8 %%: %.0f), %s\n", kind.c_str(), best->id, best->x,
+                    best->y, (Eigen::Vector2d(best->x, best->y) - pt).norm(), 0.08 * ref.size,
+                    partner.count(best->id) ? "matched" : "unmatched");
       continue;
+    }
     const Skeleton::Node& q = node(tgt.skeleton, partner[best->id]);
     const std::pair<std::string, Eigen::Vector2d>* near = nullptr;
     for (const auto& it : tgt.marks.items)
       if (!near || (it.second - Eigen::Vector2d(q.x, q.y)).norm() < (near->second - Eigen::Vector2d(q.x, q.y)).norm())
         near = &it;
-    const bool right = near && near->first == kind && (near->second - Eigen::Vector2d(q.x, q.y)).norm() <= 0.10 * tgt.size;
+    const bool right =
+        near && near->first == kind && (near->second - Eigen::Vector2d(q.x, q.y)).norm() <= 0.10 * tgt.size;
     k.second += right;
+    if (std::getenv("DEBUG"))
+      std::printf("  %s: ref node %d (%.0f %.0f) -> target (%.0f %.0f) nearest landmark %s: %s\n", kind.c_str(),
+                  best->id, best->x, best->y, q.x, q.y, near ? near->first.c_str() : "-", right ? "right" : "wrong");
     ranked.emplace_back(confidence[best->id], right);
   }
   int right = 0, reach = 0;
@@ -96,6 +106,10 @@ void row(const std::string& a, const std::string& b, const Side& ref, const Side
   const auto t0 = std::chrono::steady_clock::now();
   const SkeletonMatch m = match_skeletons(ref.skeleton, tgt.skeleton);
   match_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(), ++matches;
+  if (std::getenv("DEBUG"))
+    std::printf("  plans: feet front %zu/%zu hind %zu/%zu, head %d/%d tail %d/%d\n", m.reference_plan.front_feet.size(),
+                m.target_plan.front_feet.size(), m.reference_plan.hind_feet.size(), m.target_plan.hind_feet.size(),
+                m.reference_plan.head_tip, m.target_plan.head_tip, m.reference_plan.tail_tip, m.target_plan.tail_tip);
   const auto [r, n] = score(m, ref, tgt);
   right += r, reach += n;
   std::printf("%-28s %-28s %3d/%-3d %6.1f %%   confidence %.2f   C %.1f %%\n", a.c_str(), b.c_str(), r, n,

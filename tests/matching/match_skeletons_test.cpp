@@ -62,12 +62,11 @@ TEST(MatchSkeletons, EveryCharacterMatchesItsMirrorImageAndItselfTurned) {
     mirror += m, quarter += q, half += h, ++n;
   }
   std::cout << "mean: mirror " << mirror / n << ", turned 90 " << quarter / n << ", 180 " << half / n << "\n";
-  // Measured: mirror 1.0 and 180 degrees 1.0 on all eight; 90 degrees 0.72 (the panther and the wolf turn
-  // to a wrong frame: the upright prior favours a frame whose ground is image-down, and turned by 90 degrees
-  // the true one is not; the issue asks for 0.95).
+  // Measured: 1.0 for the mirror and both turns on all eight (the frame comes from the structure; the
+  // upright prior only breaks near-ties).
   EXPECT_GE(mirror / n, 0.99);
+  EXPECT_GE(quarter / n, 0.95);
   EXPECT_GE(half / n, 0.95);
-  EXPECT_GE(quarter / n, 0.7);
 }
 
 TEST(MatchSkeletons, PairsGivenByHandAreKept) {

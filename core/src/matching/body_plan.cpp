@@ -132,8 +132,9 @@ BodyPlan body_plan(const Skeleton& s) {
 
   // The structural model, scored for a trunk and a ground side: legs are ends whose path from the trunk is
   // at least 0.3 trunk lengths and heads away from it across, to the ground side; a quadruped has legs at
-  // both ends of its trunk, and a trunk is thick (the mean of r - R/2 along it) and long. Upright drawings
-  // (image y down) win near-ties.
+  // both ends of its trunk, its feet stand on one ground line (ends level with the lowest, within 10 % of
+  // the size), and a trunk is thick (the mean of r - R/2 along it) and long. Upright drawings (image y
+  // down) win near-ties.
   struct Candidate {
     double score = -INFINITY;
     std::vector<int> trunk;
@@ -147,9 +148,17 @@ BodyPlan body_plan(const Skeleton& s) {
     double thick = 0, length = 0;
     for (size_t k = 1; k < trunk.size(); ++k)
       for (const Link& l : g.next[static_cast<size_t>(trunk[k])])
-        if (l.to == trunk[k - 1])
+        if (l.to == trunk[k - 1]) {
           thick += l.length * (g.bone_r[static_cast<size_t>(l.bone)] - 0.5 * R), length += l.length;
+        }
     thick = length > 0 && R > 0 ? thick / (R * length) : 0;
+    // Feet stand on one ground line: how many ends lie level with the lowest, across the ground direction.
+    double ground = -INFINITY;
+    for (int e = 0; e < N; ++e)
+      if (g.next[static_cast<size_t>(e)].size() == 1) ground = std::max(ground, at(s, e).dot(down));
+    int level = 0;
+    for (int e = 0; e < N; ++e)
+      if (g.next[static_cast<size_t>(e)].size() == 1 && at(s, e).dot(down) >= ground - 0.1 * size) ++level;
     int at_a = 0, at_b = 0;
     for (const Limb& l : limbs_of(trunk)) {
       const Eigen::Vector2d reach = at(s, l.end) - at(s, l.attach);
@@ -157,8 +166,8 @@ BodyPlan body_plan(const Skeleton& s) {
       const double x = (at(s, l.attach) - a).dot(u) / L;
       (x < 0.5 ? at_a : at_b) += 1;
     }
-    return std::min(at_a, 2) + std::min(at_b, 2) + (at_a > 0 && at_b > 0 ? 2.0 : 0.0) + 2 * thick + 0.5 * L / size +
-           (down.y() > 0 ? 0.3 : 0.0);
+    return std::min(at_a, 2) + std::min(at_b, 2) + (at_a > 0 && at_b > 0 ? 2.0 : 0.0) + 4 * thick + std::min(level, 4) +
+           0.5 * L / size + (down.y() > 0 ? 0.3 : 0.0);
   };
   Candidate best, runner_up;
   std::vector<double> dist;
@@ -196,28 +205,55 @@ BodyPlan body_plan(const Skeleton& s) {
     const Eigen::Vector2d reach = at(s, l.end) - at(s, l.attach);
     return l.length >= 0.3 * L && reach.norm() > 1e-9 && plan.down.dot(reach) / reach.norm() >= kLegCos;
   };
-  // Feet stand on the ground: of the leg-shaped ends at each half of the trunk, those that drop less than
-  // half as far as the lowest of them (a tail hanging down, a grazing head) are no feet.
+  // Feet stand on the ground: at each half of the trunk, the two leg-shaped ends that drop furthest, as long
+  // as they drop at least half as far as the lowest (a tail hanging down, a grazing head, the strands of a
+  // tail of hair are no feet).
   auto drop = [&](const Limb& l) { return (at(s, l.end) - at(s, l.attach)).dot(plan.down); };
-  double lowest[2] = {0, 0};
-  auto find_lowest = [&] {
-    lowest[0] = lowest[1] = 0;
-    for (const Limb& l : limbs)
-      if (leg_shaped(l)) lowest[along(l.attach) >= 0.5] = std::max(lowest[along(l.attach) >= 0.5], drop(l));
+  std::vector<bool> leg(limbs.size(), false), foot(limbs.size(), false);
+  auto find_legs = [&] {
+    for (const bool front : {false, true}) {
+      std::vector<std::pair<double, size_t>> group;
+      for (size_t i = 0; i < limbs.size(); ++i)
+        if (leg_shaped(limbs[i]) && (along(limbs[i].attach) >= 0.5) == front) group.emplace_back(drop(limbs[i]), i);
+      std::sort(group.rbegin(), group.rend());
+      // Two ends of one foot (toe and heel) count once: the second within 0.15 trunk lengths of a deeper one.
+      int feet = 0;
+      for (size_t k = 0; k < group.size(); ++k) {
+        const size_t i = group[k].second;
+        bool same = false;
+        for (size_t j = 0; j < k; ++j)
+          same = same || (at(s, limbs[i].end) - at(s, limbs[group[j].second].end)).norm() < 0.15 * L;
+        leg[i] = group[k].first >= 0.5 * group[0].first && (same || feet < 2);
+        foot[i] = leg[i] && !same;
+        feet += foot[i];
+      }
+      // Of one foot's ends, the one furthest along the leg stands for it (a paw's toe, not its heel).
+      for (const auto& [d, i] : group)
+        for (const auto& [e, j] : group)
+          if (foot[i] && leg[j] && !foot[j] && limbs[j].length > limbs[i].length &&
+              (at(s, limbs[i].end) - at(s, limbs[j].end)).norm() < 0.15 * L)
+            foot[i] = false, foot[j] = true;
+    }
   };
-  find_lowest();
-  auto is_leg = [&](const Limb& l) { return leg_shaped(l) && drop(l) >= 0.5 * lowest[along(l.attach) >= 0.5]; };
+  find_legs();
 
-  // A head or tail reaches out beyond its end of the trunk (a hump or a mane rises from the middle).
-  auto beyond = [&](const Limb& l, bool at_b) { return at_b ? along(l.end) > 0.75 : along(l.end) < 0.25; };
+  // A head or tail reaches out beyond its end of the trunk (a hump or a mane rises from the middle, a rump's
+  // corner is no longer than it is thick).
+  auto beyond = [&](size_t i, bool at_b) {
+    const Limb& l = limbs[i];
+    return !leg[i] && l.length >= 2.5 * l.r && (at_b ? along(l.end) > 0.75 : along(l.end) < 0.25);
+  };
+  auto bulk = [&](size_t i) { return limbs[i].length * limbs[i].r * limbs[i].r; };
 
-  // Head against tail: at each end of the trunk, the biggest end that is no leg, by length * r^2 (neck and
-  // head are thicker than a tail); the head side is the front.
+  // Head against tail: at each end of the trunk, the biggest limb beyond it by length * r^2 (neck and head
+  // are thicker than a tail) times how far it stands out; the head side is the front.
+  // Only limbs that stand out past the trunk's end by 0.15 trunk lengths, and by more than 1.5 times their
+  // own thickness, count here: the corner of a round rump does not, a neck and head does.
   auto headness = [&](bool at_b) {
     double top = 0;
-    for (const Limb& l : limbs) {
-      if (is_leg(l) || !beyond(l, at_b)) continue;
-      top = std::max(top, l.length * l.r * l.r);
+    for (size_t i = 0; i < limbs.size(); ++i) {
+      const double out = at_b ? along(limbs[i].end) - 1 : -along(limbs[i].end);
+      if (beyond(i, at_b) && out > 0.15 && out * L > 1.5 * limbs[i].r) top = std::max(top, bulk(i) * out);
     }
     return top;
   };
@@ -226,7 +262,7 @@ BodyPlan body_plan(const Skeleton& s) {
     std::reverse(plan.trunk.begin(), plan.trunk.end());
     std::swap(a, b);
     u = -u;
-    find_lowest();
+    find_legs();
   }
   const double head_margin = std::abs(head_a - head_b) / std::max(1e-12, head_a + head_b);
   plan.hind = a, plan.front = b;
@@ -234,23 +270,19 @@ BodyPlan body_plan(const Skeleton& s) {
   for (int k = 0; k < N; ++k) plan.frame.row(k) << along(k), (at(s, k) - a).dot(plan.down) / L;
 
   // Roles and tips. Each end's path from the trunk takes the end's role (a path shared by two ends, a leg
-  // and a tail say, takes the first role given, legs first).
+  // and a tail say, takes the first role given, legs first). The head is the biggest limb beyond the front;
+  // the tail the one reaching furthest back.
   for (const int t : plan.trunk) plan.role[static_cast<size_t>(t)] = Role::Trunk;
   int head = -1, tail = -1;
   for (size_t i = 0; i < limbs.size(); ++i) {
     const Limb& l = limbs[i];
-    if (is_leg(l)) {
+    if (leg[i]) {
       const double x = plan.trunk.size() > 1 ? along(l.attach) : along(l.end);
-      (x >= 0.5 ? plan.front_feet : plan.hind_feet).push_back(l.end);
+      if (foot[i]) (x >= 0.5 ? plan.front_feet : plan.hind_feet).push_back(l.end);
       continue;
     }
-    const double big = l.length * l.r * l.r;
-    auto bigger = [&](int other) {
-      return other < 0 || big > limbs[static_cast<size_t>(other)].length * limbs[static_cast<size_t>(other)].r *
-                                    limbs[static_cast<size_t>(other)].r;
-    };
-    if (beyond(l, true) && bigger(head)) head = static_cast<int>(i);
-    if (beyond(l, false) && (tail < 0 || l.length > limbs[static_cast<size_t>(tail)].length))
+    if (beyond(i, true) && (head < 0 || bulk(i) > bulk(static_cast<size_t>(head)))) head = static_cast<int>(i);
+    if (beyond(i, false) && (tail < 0 || along(l.end) < along(limbs[static_cast<size_t>(tail)].end)))
       tail = static_cast<int>(i);
   }
   auto mark = [&](int end, int attach, Role role) {
@@ -272,8 +304,9 @@ BodyPlan body_plan(const Skeleton& s) {
     // is thickest (length * r^2): ears, horns and antlers end in thin bones.
     const int attach = limbs[static_cast<size_t>(head)].attach;
     double top = -1;
-    for (const Limb& l : limbs) {
-      if (is_leg(l) || l.attach != attach || !beyond(l, true)) continue;
+    for (size_t i = 0; i < limbs.size(); ++i) {
+      const Limb& l = limbs[i];
+      if (l.attach != attach || !beyond(i, true)) continue;
       const Link& last = g.next[static_cast<size_t>(l.end)].front();
       const double r = g.bone_r[static_cast<size_t>(last.bone)], big = last.length * r * r;
       if (big > top) top = big, plan.head_tip = l.end;

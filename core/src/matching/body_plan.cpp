@@ -249,12 +249,14 @@ BodyPlan body_plan(const Skeleton& s) {
   // are thicker than a tail) times how far it stands out; the head side is the front.
   // Only limbs that stand out past the trunk's end by 0.15 trunk lengths, and by more than 1.5 times their
   // own thickness, count here: the corner of a round rump does not, a neck and head does.
+  auto out = [&](size_t i, bool at_b) { return at_b ? along(limbs[i].end) - 1 : -along(limbs[i].end); };
+  auto stands_out = [&](size_t i, bool at_b) {
+    return beyond(i, at_b) && out(i, at_b) > 0.15 && out(i, at_b) * L > 1.5 * limbs[i].r;
+  };
   auto headness = [&](bool at_b) {
     double top = 0;
-    for (size_t i = 0; i < limbs.size(); ++i) {
-      const double out = at_b ? along(limbs[i].end) - 1 : -along(limbs[i].end);
-      if (beyond(i, at_b) && out > 0.15 && out * L > 1.5 * limbs[i].r) top = std::max(top, bulk(i) * out);
-    }
+    for (size_t i = 0; i < limbs.size(); ++i)
+      if (stands_out(i, at_b)) top = std::max(top, bulk(i) * out(i, at_b));
     return top;
   };
   const double head_b = headness(true), head_a = headness(false);
@@ -281,7 +283,8 @@ BodyPlan body_plan(const Skeleton& s) {
       if (foot[i]) (x >= 0.5 ? plan.front_feet : plan.hind_feet).push_back(l.end);
       continue;
     }
-    if (beyond(i, true) && (head < 0 || bulk(i) > bulk(static_cast<size_t>(head)))) head = static_cast<int>(i);
+    if (stands_out(i, true) && (head < 0 || bulk(i) * out(i, true) > bulk(static_cast<size_t>(head)) * out(static_cast<size_t>(head), true)))
+      head = static_cast<int>(i);
     if (beyond(i, false) && (tail < 0 || along(l.end) < along(limbs[static_cast<size_t>(tail)].end)))
       tail = static_cast<int>(i);
   }
@@ -306,7 +309,7 @@ BodyPlan body_plan(const Skeleton& s) {
     double top = -1;
     for (size_t i = 0; i < limbs.size(); ++i) {
       const Limb& l = limbs[i];
-      if (l.attach != attach || !beyond(i, true)) continue;
+      if (l.attach != attach || !stands_out(i, true)) continue;
       const Link& last = g.next[static_cast<size_t>(l.end)].front();
       const double r = g.bone_r[static_cast<size_t>(last.bone)], big = last.length * r * r;
       if (big > top) top = big, plan.head_tip = l.end;

@@ -46,6 +46,7 @@ add_library(retarget2d_core
   src/motion/motion_joints.cpp
   src/matching/body_plan.cpp
   src/matching/match_skeletons.cpp
+  src/matching/paper_matcher.cpp
 )
 add_library(retarget2d::core ALIAS retarget2d_core)
 target_include_directories(retarget2d_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -88,9 +88,9 @@ int main(int argc, char** argv) {
   match_cmd->add_option("REFERENCE", match.reference, "image, mesh, SEQUENCE folder or skeleton JSON")->required();
   match_cmd->add_option("TARGET", match.target, "image, mesh, SEQUENCE folder or skeleton JSON")->required();
   match_cmd->add_option("-o,--output", match.output, "retarget2d.match/1 JSON to write")->required();
-  match_cmd->add_option("--matcher", match.matcher, "default (the paper's own matcher is still to come)")
+  match_cmd->add_option("--matcher", match.matcher, "default, or paper (the paper's three steps as written)")
       ->default_val(match.matcher)
-      ->check(CLI::IsMember({"default"}));
+      ->check(CLI::IsMember({"default", "paper"}));
   match_cmd->add_option("--eta", match.eta, "weight of the paper's step 1 (bone angles) in each pair's score")
       ->default_val(match.eta)
       ->check(CLI::Range(0.0, 1.0));

@@ -5,6 +5,7 @@
 #include "retarget2d/io/atomic_file.h"
 #include "retarget2d/io/image_io.h"
 #include "retarget2d/io/match_json.h"
+#include "retarget2d/matching/paper_matcher.h"
 #include "retarget2d/mesh/mesh_mask.h"
 #include "retarget2d/motion/motion_joints.h"
 #include "retarget2d/render/match_overlay.h"
@@ -62,7 +63,8 @@ int match_command(const MatchArgs& args) {
   if (!args.pairs.empty()) options.fixed = read_pairs(args.pairs, reference.skeleton, target.skeleton);
   SkeletonMatch m;
   try {
-    m = match_skeletons(reference.skeleton, target.skeleton, options);
+    m = args.matcher == "paper" ? match_skeletons_paper(reference.skeleton, target.skeleton, options)
+                                : match_skeletons(reference.skeleton, target.skeleton, options);
   } catch (const InputError& e) {
     rethrow_with_file(args.pairs, e);
   }

@@ -27,8 +27,7 @@ int mesh_command(const MeshArgs& args) {
     std::cerr << "warning: " << args.image
               << ": the character touches the image border; its outline follows the border there\n";
   write_mesh(result.mesh, args.output);
-  if (!args.overlay.empty())
-    write_image(mesh_overlay(image.bgra, result.mesh, args.min_angle), args.overlay);
+  if (!args.overlay.empty()) write_image(mesh_overlay(image.bgra, result.mesh, args.min_angle), args.overlay);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if (args.json) {

@@ -35,8 +35,13 @@ int skeleton_command(const SkeletonArgs& args) {
     int a = 0, c = 0, e = 0;
     for (const auto& n : found.skeleton.nodes) ++(n.label == 'A' ? a : n.label == 'C' ? c : e);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cout << nlohmann::json{{"input", args.input}, {"output", args.output}, {"nodes", found.skeleton.nodes.size()},
-                                {"A", a}, {"C", c}, {"E", e}, {"bones", found.skeleton.bones.size()},
+    std::cout << nlohmann::json{{"input", args.input},
+                                {"output", args.output},
+                                {"nodes", found.skeleton.nodes.size()},
+                                {"A", a},
+                                {"C", c},
+                                {"E", e},
+                                {"bones", found.skeleton.bones.size()},
                                 {"seconds", seconds}}
                      .dump()
               << "\n";

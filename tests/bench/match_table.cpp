@@ -8,6 +8,7 @@
 #include "retarget2d/image/foreground_mask.h"
 #include "retarget2d/image/read_image.h"
 #include "retarget2d/matching/match_skeletons.h"
+#include "retarget2d/matching/paper_matcher.h"
 #include "retarget2d/skeleton/skeleton_from_mask.h"
 #include "retarget2d/synth/animals.h"
 #include "retarget2d/synth/character.h"
@@ -102,7 +103,18 @@ std::pair<int, int> score(const SkeletonMatch& m, const Side& ref, const Side& t
 double match_ms = 0;
 int matches = 0;
 
-void row(const std::string& a, const std::string& b, const Side& ref, const Side& tgt, int& right, int& reach) {
+// Right and reachable landmarks per matcher column: paper step 1, step 2, both, and the default matcher.
+struct Totals {
+  int right[4] = {0, 0, 0, 0}, reach = 0;
+};
+
+void row(const std::string& a, const std::string& b, const Side& ref, const Side& tgt, Totals& totals) {
+  MatchOptions step1, step2;
+  step1.eta = 1, step1.gamma = 0;
+  step2.eta = 0, step2.gamma = 1;
+  const SkeletonMatch paper[3] = {match_skeletons_paper(ref.skeleton, tgt.skeleton, step1),
+                                  match_skeletons_paper(ref.skeleton, tgt.skeleton, step2),
+                                  match_skeletons_paper(ref.skeleton, tgt.skeleton)};
   const auto t0 = std::chrono::steady_clock::now();
   const SkeletonMatch m = match_skeletons(ref.skeleton, tgt.skeleton);
   match_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(), ++matches;
@@ -111,17 +123,34 @@ void row(const std::string& a, const std::string& b, const Side& ref, const Side
                 m.target_plan.front_feet.size(), m.reference_plan.hind_feet.size(), m.target_plan.hind_feet.size(),
                 m.reference_plan.head_tip, m.target_plan.head_tip, m.reference_plan.tail_tip, m.target_plan.tail_tip);
   const auto [r, n] = score(m, ref, tgt);
-  right += r, reach += n;
-  std::printf("%-28s %-28s %3d/%-3d %6.1f %%   confidence %.2f   C %.1f %%\n", a.c_str(), b.c_str(), r, n,
-              n ? 100.0 * r / n : 0.0, m.confidence, 100 * m.measure_c);
+  int p[3];
+  const size_t keep = ranked.size();
+  for (int k = 0; k < 3; ++k) p[k] = score(paper[k], ref, tgt).first;
+  ranked.resize(keep); // the ranking is the default matcher's
+  for (int k = 0; k < 3; ++k) totals.right[k] += p[k];
+  totals.right[3] += r, totals.reach += n;
+  std::printf("%-26s %-26s %2d %5.0f %% %5.0f %% %5.0f %% %5.0f %%  %5.2f  %5.1f %%\n", a.c_str(), b.c_str(), n,
+              n ? 100.0 * p[0] / n : 0.0, n ? 100.0 * p[1] / n : 0.0, n ? 100.0 * p[2] / n : 0.0,
+              n ? 100.0 * r / n : 0.0, m.confidence, 100 * paper[2].measure_c);
+}
+
+void header(const char* title) {
+  std::printf("%s\n%-26s %-26s %2s %7s %7s %7s %7s  %5s  %7s\n", title, "reference", "target", "n", "step1", "step2",
+              "paper", "default", "conf", "paper C");
+}
+
+void footer(const char* what, const Totals& t) {
+  auto share = [&](int k) { return t.reach ? 100.0 * t.right[k] / t.reach : 0.0; };
+  std::printf("%-53s %2d %5.1f %% %5.1f %% %5.1f %% %5.1f %%   (%d/%d by the default matcher)\n\n", what, t.reach,
+              share(0), share(1), share(2), share(3), t.right[3], t.reach);
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
   const auto found = argc > 1 ? std::optional<std::string>(argv[1]) : test::shared_data();
-  int right = 0, reach = 0;
-  std::printf("default matcher, the project's six pairs\n");
+  Totals six;
+  header("the project's six pairs (landmarks right, in %)");
   auto drawn = [](const std::string& animal) {
     const DrawnCharacter c = draw_character(animal_anatomy(animal), 1000);
     cv::Mat mask;
@@ -140,8 +169,8 @@ int main(int argc, char** argv) {
                                                                              {"panther", "cat"},
                                                                              {"panther", "lion"},
                                                                              {"panther", "wolf"}})
-    row(a, b, drawn(a), drawn(b), right, reach);
-  std::printf("six pairs: %d/%d = %.3f\n\n", right, reach, reach ? static_cast<double>(right) / reach : 0.0);
+    row(a, b, drawn(a), drawn(b), six);
+  footer("six pairs", six);
   if (!found) {
     std::printf("public pairs: skipped (no ../shared/data)\n");
     return 0;
@@ -161,15 +190,14 @@ int main(int argc, char** argv) {
     if (!sides.count(key)) sides[key] = side_of(foreground_mask(read_image(path(key))).mask, from_json(marks[key]));
     return sides[key];
   };
-  right = reach = 0;
-  std::printf("default matcher, public pairs (../shared/data/landmarks)\n");
+  Totals open;
+  header("the public pairs of ../shared/data/landmarks (landmarks right, in %)");
   for (const auto& p : pairs) {
     const std::string a = p[0], b = p[1];
     if (!marks.contains(a) || !marks.contains(b)) continue;
-    row(a, b, side(a), side(b), right, reach);
+    row(a, b, side(a), side(b), open);
   }
-  std::printf("%d/%d landmarks right on the public pairs: %.3f\n", right, reach,
-              reach ? static_cast<double>(right) / reach : 0.0);
+  footer("public pairs", open);
   // How the confidence ranks them: the chance that a right landmark's pair is more confident than a wrong
   // one's (0.5: no better than chance, 1: every wrong one below every right one).
   double above = 0, both = 0;

@@ -25,6 +25,23 @@ TEST(CliMatch, MatchesAReferenceMotionToATargetDrawing) {
   }
 }
 
+TEST(CliMatch, ThePapersMatcherOnRequest) {
+  test::TempDir tmp;
+  const std::string data = std::string(RETARGET2D_SOURCE_DIR) + "/data/characters";
+  const auto r =
+      test::run_cli("match '" + data + "/panther/image.png' '" + data + "/cat/image.png' --matcher paper -o " +
+                    tmp.file("m.json") + " --overlay " + tmp.file("m.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  nlohmann::json m;
+  std::ifstream(tmp.file("m.json")) >> m;
+  EXPECT_EQ(m["matcher"], "paper");
+  EXPECT_FALSE(m["pairs"].empty());
+  const auto bad = test::run_cli("match '" + data + "/panther/image.png' '" + data +
+                                 "/cat/image.png' --matcher best -o " + tmp.file("n.json"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(tmp.file("n.json")));
+}
+
 TEST(CliMatch, BadInputIsExitCodeTwoWithNothingWritten) {
   test::TempDir tmp;
   const std::string data = std::string(RETARGET2D_SOURCE_DIR) + "/data";

@@ -1,5 +1,6 @@
 #include "retarget2d/error.h"
 #include "retarget2d/matching/match_skeletons.h"
+#include "retarget2d/matching/paper_matcher.h"
 #include "retarget2d/skeleton/skeleton_from_mask.h"
 #include "retarget2d/synth/animals.h"
 #include "retarget2d/synth/character.h"
@@ -155,4 +156,29 @@ TEST(MatchSkeletons, ThePapersSixPairsOnTheProjectsCharacters) {
   // Measured 35/36 here (800 pixel drawings), 31/36 in match_table (1000 pixels: the skeletons differ);
   // the issue asks for 95 % on every pair.
   EXPECT_GE(right, 0.75 * total);
+}
+
+TEST(PaperMatcher, PairsAreOneToOneWithinALabelAndScoredFiveToOne) {
+  const Skeleton a = skeleton_of("horse"), b = skeleton_of("deer");
+  const SkeletonMatch m = match_skeletons_paper(a, b);
+  EXPECT_EQ(m.matcher, "paper");
+  ASSERT_FALSE(m.pairs.empty());
+  std::map<int, int> used;
+  for (const auto& p : m.pairs) {
+    EXPECT_EQ(node(a, p.reference).label, node(b, p.target).label) << "labels are the paper's groups";
+    EXPECT_EQ(++used[p.target], 1);
+    EXPECT_GE(p.step1, 1);
+    EXPECT_LE(p.step1, 5);
+    EXPECT_GE(p.step2, 1);
+    EXPECT_LE(p.step2, 5);
+  }
+  EXPECT_GT(m.measure_c, 0);
+  EXPECT_LE(m.measure_c, 1);
+}
+
+TEST(PaperMatcher, ADrawingMatchedToItselfMatchesEveryNodeToItself) {
+  for (const std::string animal : {"horse", "panther"}) {
+    const Skeleton s = skeleton_of(animal);
+    EXPECT_GE(to_itself(match_skeletons_paper(s, s), s), 0.9) << animal;
+  }
 }

@@ -37,16 +37,19 @@ std::string match_to_json(const Skeleton& reference, const Skeleton& target, con
                      {"score", rounded(p.score)},
                      {"confidence", rounded(p.confidence)}});
   for (const auto& [t, f] : m.followers) followers.push_back({{"target", t}, {"follows", f}});
-  const nlohmann::json out{{"format", "retarget2d.match/1"},
-                           {"reference", nlohmann::json::parse(skeleton_to_json(reference))},
-                           {"target", nlohmann::json::parse(skeleton_to_json(target))},
-                           {"matcher", "default"},
-                           {"weights", {{"eta", o.eta}, {"gamma", o.gamma}}},
-                           {"pairs", pairs},
-                           {"followers", followers},
-                           {"confidence", rounded(m.confidence)},
-                           {"measure_c", rounded(m.measure_c)},
-                           {"body", {{"reference", body(m.reference_plan)}, {"target", body(m.target_plan)}}}};
+  const nlohmann::json out{
+      {"format", "retarget2d.match/1"},
+      {"reference", nlohmann::json::parse(skeleton_to_json(reference))},
+      {"target", nlohmann::json::parse(skeleton_to_json(target))},
+      {"matcher", m.matcher},
+      {"weights", {{"eta", o.eta}, {"gamma", o.gamma}}},
+      {"pairs", pairs},
+      {"followers", followers},
+      {"confidence", rounded(m.confidence)},
+      {"measure_c", rounded(m.measure_c)},
+      {"body", m.reference_plan.trunk.empty()
+                   ? nlohmann::json(nullptr)
+                   : nlohmann::json{{"reference", body(m.reference_plan)}, {"target", body(m.target_plan)}}}};
   return out.dump();
 }
 

@@ -283,7 +283,8 @@ BodyPlan body_plan(const Skeleton& s) {
       if (foot[i]) (x >= 0.5 ? plan.front_feet : plan.hind_feet).push_back(l.end);
       continue;
     }
-    if (stands_out(i, true) && (head < 0 || bulk(i) * out(i, true) > bulk(static_cast<size_t>(head)) * out(static_cast<size_t>(head), true)))
+    if (stands_out(i, true) &&
+        (head < 0 || bulk(i) * out(i, true) > bulk(static_cast<size_t>(head)) * out(static_cast<size_t>(head), true)))
       head = static_cast<int>(i);
     if (beyond(i, false) && (tail < 0 || along(l.end) < along(limbs[static_cast<size_t>(tail)].end)))
       tail = static_cast<int>(i);

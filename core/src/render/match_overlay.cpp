@@ -21,6 +21,7 @@ cv::Mat match_overlay(const cv::Mat& reference_picture, const Skeleton& referenc
   b.copyTo(pic(cv::Rect(a.cols + gap, 0, b.cols, b.rows)));
   const cv::Point2d shift(a.cols + gap, 0);
   auto frame = [&](const BodyPlan& p, double scale, const cv::Point2d& at) {
+    if (p.trunk.empty()) return; // the paper's matcher has no body frame
     const cv::Point2d h = cv::Point2d(p.hind.x(), p.hind.y()) * scale + at,
                       f = cv::Point2d(p.front.x(), p.front.y()) * scale + at;
     cv::line(pic, h, f, cv::Scalar(200, 0, 200), 3, cv::LINE_AA);

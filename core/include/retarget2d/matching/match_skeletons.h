@@ -2,6 +2,7 @@
 #include "retarget2d/matching/body_plan.h"
 #include "retarget2d/skeleton/skeleton.h"
 
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -23,11 +24,12 @@ struct NodePair {
 };
 
 struct SkeletonMatch {
+  std::string matcher = "default"; // or "paper"
   std::vector<NodePair> pairs;
   std::vector<std::pair<int, int>> followers; // unmatched target node id -> the joined target node it follows
-  BodyPlan reference_plan, target_plan;
-  double confidence = 0; // mean over pairs
-  double measure_c = 0;  // the paper's eq. 8: sum of scores / (5 * reference nodes)
+  BodyPlan reference_plan, target_plan;       // the default matcher's (empty trunks for the paper's)
+  double confidence = 0;                      // mean over pairs
+  double measure_c = 0;                       // the paper's eq. 8: sum of scores / (5 * reference nodes)
 };
 
 // The default matcher: both skeletons read by one structural model (body_plan: trunk, legs to the ground,

@@ -9,12 +9,15 @@
 #include "retarget2d/image/read_image.h"
 #include "retarget2d/matching/match_skeletons.h"
 #include "retarget2d/matching/paper_matcher.h"
+#include "retarget2d/render/contact_sheet.h"
+#include "retarget2d/render/match_overlay.h"
 #include "retarget2d/skeleton/skeleton_from_mask.h"
 #include "retarget2d/synth/animals.h"
 #include "retarget2d/synth/character.h"
 #include "support/test_support.h"
 
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <chrono>
@@ -35,6 +38,7 @@ struct Side {
   Skeleton skeleton;
   Landmarks marks;
   double size = 1;
+  cv::Mat picture; // BGRA
 };
 
 Landmarks from_json(const nlohmann::json& v) {
@@ -50,10 +54,14 @@ Landmarks from_json(const nlohmann::json& v) {
   return l;
 }
 
-Side side_of(const cv::Mat& mask, const Landmarks& marks) {
+Side side_of(const cv::Mat& mask, const Landmarks& marks, const cv::Mat& picture) {
   const cv::Rect box = cv::boundingRect(mask);
-  return {skeleton_from_mask(mask), marks, static_cast<double>(std::max(box.width, box.height) - 1)};
+  return {skeleton_from_mask(mask), marks, static_cast<double>(std::max(box.width, box.height) - 1), picture};
 }
+
+// Overlays of every default match, for RETARGET2D_ARTIFACTS.
+std::vector<cv::Mat> overlays;
+std::vector<std::string> captions;
 
 // Confidence of every scored landmark's pair, right or wrong, for the ranking.
 std::vector<std::pair<double, bool>> ranked;
@@ -129,6 +137,10 @@ void row(const std::string& a, const std::string& b, const Side& ref, const Side
   ranked.resize(keep); // the ranking is the default matcher's
   for (int k = 0; k < 3; ++k) totals.right[k] += p[k];
   totals.right[3] += r, totals.reach += n;
+  if (std::getenv("RETARGET2D_ARTIFACTS")) {
+    overlays.push_back(match_overlay(ref.picture, ref.skeleton, tgt.picture, tgt.skeleton, m, 450));
+    captions.push_back(a + " -> " + b + ": " + std::to_string(r) + "/" + std::to_string(n));
+  }
   std::printf("%-26s %-26s %2d %5.0f %% %5.0f %% %5.0f %% %5.0f %%  %5.2f  %5.1f %%\n", a.c_str(), b.c_str(), n,
               n ? 100.0 * p[0] / n : 0.0, n ? 100.0 * p[1] / n : 0.0, n ? 100.0 * p[2] / n : 0.0,
               n ? 100.0 * r / n : 0.0, m.confidence, 100 * paper[2].measure_c);
@@ -161,7 +173,7 @@ int main(int argc, char** argv) {
       l.items.push_back({"tail", c.tail_tip});
     for (const auto& p : c.front_hooves) l.items.push_back({"front", p});
     for (const auto& p : c.hind_hooves) l.items.push_back({"hind", p});
-    return side_of(mask > 127, l);
+    return side_of(mask > 127, l, c.image);
   };
   for (const auto& [a, b] : std::vector<std::pair<std::string, std::string>>{{"horse", "camel"},
                                                                              {"horse", "goat"},
@@ -187,7 +199,10 @@ int main(int argc, char** argv) {
   };
   std::map<std::string, Side> sides;
   auto side = [&](const std::string& key) -> const Side& {
-    if (!sides.count(key)) sides[key] = side_of(foreground_mask(read_image(path(key))).mask, from_json(marks[key]));
+    if (!sides.count(key)) {
+      const Image im = read_image(path(key));
+      sides[key] = side_of(foreground_mask(im).mask, from_json(marks[key]), im.bgra);
+    }
     return sides[key];
   };
   Totals open;
@@ -198,6 +213,10 @@ int main(int argc, char** argv) {
     row(a, b, side(a), side(b), open);
   }
   footer("public pairs", open);
+  if (const char* dir = std::getenv("RETARGET2D_ARTIFACTS")) {
+    cv::imwrite(std::string(dir) + "/matches.png", contact_sheet(overlays, captions, 2, 950));
+    std::printf("overlays: %s/matches.png\n", dir);
+  }
   // How the confidence ranks them: the chance that a right landmark's pair is more confident than a wrong
   // one's (0.5: no better than chance, 1: every wrong one below every right one).
   double above = 0, both = 0;

@@ -238,10 +238,10 @@ BodyPlan body_plan(const Skeleton& s) {
   find_legs();
 
   // A head or tail reaches out beyond its end of the trunk (a hump or a mane rises from the middle, a rump's
-  // corner is no longer than it is thick).
+  // corner is less than three times as long as it is thick).
   auto beyond = [&](size_t i, bool at_b) {
     const Limb& l = limbs[i];
-    return !leg[i] && l.length >= 2.5 * l.r && (at_b ? along(l.end) > 0.75 : along(l.end) < 0.25);
+    return !leg[i] && l.length >= 3 * l.r && (at_b ? along(l.end) > 0.75 : along(l.end) < 0.25);
   };
   auto bulk = [&](size_t i) { return limbs[i].length * limbs[i].r * limbs[i].r; };
 
@@ -304,15 +304,27 @@ BodyPlan body_plan(const Skeleton& s) {
     for (const Limb& l : limbs)
       if (l.end == f) mark(f, l.attach, Role::HindLeg);
   if (head >= 0) {
-    // The head is the biggest limb at the front; its tip is the muzzle, the end of that head whose last bone
-    // is thickest (length * r^2): ears, horns and antlers end in thin bones.
+    // The head is the biggest limb at the front; its tip is the muzzle, the end of that head whose last
+    // stretch (from the junction it leaves, through any connection nodes) is thickest (length * r^2): ears,
+    // horns and antlers end in thin stretches.
     const int attach = limbs[static_cast<size_t>(head)].attach;
     double top = -1;
     for (size_t i = 0; i < limbs.size(); ++i) {
       const Limb& l = limbs[i];
       if (l.attach != attach || !stands_out(i, true)) continue;
-      const Link& last = g.next[static_cast<size_t>(l.end)].front();
-      const double r = g.bone_r[static_cast<size_t>(last.bone)], big = last.length * r * r;
+      double length = 0, area = 0;
+      for (int n = l.end, from = -1; n >= 0;) {
+        int next = -1;
+        for (const Link& k : g.next[static_cast<size_t>(n)])
+          if (k.to != from) {
+            length += k.length, area += k.length * g.bone_r[static_cast<size_t>(k.bone)];
+            next = k.to;
+            break;
+          }
+        from = n, n = next;
+        if (n < 0 || g.next[static_cast<size_t>(n)].size() != 2 || n == attach) break;
+      }
+      const double r = length > 0 ? area / length : 0, big = length * r * r;
       if (big > top) top = big, plan.head_tip = l.end;
     }
     mark(plan.head_tip, attach, Role::Head);

@@ -335,6 +335,10 @@ BodyPlan body_plan(const Skeleton& s) {
   auto by_along = [&](int x, int y) { return plan.frame(x, 0) < plan.frame(y, 0); };
   std::sort(plan.front_feet.begin(), plan.front_feet.end(), by_along);
   std::sort(plan.hind_feet.begin(), plan.hind_feet.end(), by_along);
+  // How well the chosen plan fits a quadruped at all: two feet at each end, a head, a tail.
+  const double fit = (std::min<size_t>(plan.front_feet.size(), 2) + std::min<size_t>(plan.hind_feet.size(), 2)) / 4.0 *
+                     (plan.head_tip >= 0 ? 1.0 : 0.5) * (plan.tail_tip >= 0 ? 1.0 : 0.8);
+  plan.confidence *= fit;
   return plan;
 }
 

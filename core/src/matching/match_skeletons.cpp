@@ -206,7 +206,7 @@ SkeletonMatch match_skeletons(const Skeleton& reference, const Skeleton& target,
   for (const auto& c : rest) add(c.r, c.t);
 
   // Scores and confidence of every pair.
-  const double plans = std::sqrt(std::max(0.0, P.confidence) * std::max(0.0, Q.confidence));
+  const double plans = 0.5 + 0.5 * std::min(P.confidence, Q.confidence);
   for (size_t r = 0; r < na; ++r) {
     const int t = partner[r];
     if (t < 0) continue;
@@ -215,9 +215,9 @@ SkeletonMatch match_skeletons(const Skeleton& reference, const Skeleton& target,
     p.step1 = 1 + 4 * angular_agreement(A.leaving(static_cast<int>(r), P), B.leaving(t, Q));
     p.step2 = 1 + 4 * std::exp(-3 * std::abs(A.length_sum(static_cast<int>(r)) - B.length_sum(t)));
     p.score = o.eta * p.step1 + o.gamma * p.step2;
-    const double d = (P.frame.row(static_cast<Eigen::Index>(r)) - Q.frame.row(t)).norm();
-    p.confidence = (0.5 + 0.5 * plans) * std::exp(-d * d / (2 * 0.35 * 0.35)) *
-                   (P.role[r] == Q.role[static_cast<size_t>(t)] ? 1.0 : 0.6);
+    // Confidence: how well the two nodes agree by the paper's own cues (measured: the angle cue ranks right
+    // pairs above wrong ones; positions in the body frames do not), scaled down where either plan is unsure.
+    p.confidence = (p.step1 + p.step2) / 10 * plans;
     out.pairs.push_back(p);
     out.confidence += p.confidence;
     out.measure_c += p.score;

@@ -23,7 +23,8 @@ struct BodyPlan {
   // Per node: position in the body frame, (along, across): along = 0 at the hind end and 1 at the front
   // end of the trunk, across in trunk lengths towards the ground.
   Eigen::MatrixX2d frame;
-  // How sure the plan is, 0 to 1: the margin by which the chosen ground side and head side beat the others.
+  // How sure the plan is, 0 to 1: the margins by which the chosen frame and head side beat the others,
+  // times how well it fits a quadruped (two feet at each end, a head, a tail).
   double confidence = 0;
 };
 

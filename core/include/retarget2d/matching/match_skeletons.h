@@ -20,7 +20,7 @@ struct NodePair {
   int reference = 0, target = 0; // node ids
   double step1 = 0, step2 = 0;   // the paper's step scores, 1 to 5
   double score = 0;              // eta * step1 + gamma * step2
-  double confidence = 0;         // 0 to 1: how sure the body plans and the positions in them are
+  double confidence = 0;         // 0 to 1: (step1 + step2) / 10, scaled down where a body plan is unsure
 };
 
 struct SkeletonMatch {

@@ -139,7 +139,8 @@ void row(const std::string& a, const std::string& b, const Side& ref, const Side
   totals.right[3] += r, totals.reach += n;
   if (std::getenv("RETARGET2D_ARTIFACTS")) {
     overlays.push_back(match_overlay(ref.picture, ref.skeleton, tgt.picture, tgt.skeleton, m, 450));
-    captions.push_back(a + " -> " + b + ": " + std::to_string(r) + "/" + std::to_string(n));
+    auto short_name = [](const std::string& key) { return key.substr(0, key.find_last_of('.')); };
+    captions.push_back(short_name(a) + " > " + short_name(b) + " " + std::to_string(r) + "/" + std::to_string(n));
   }
   std::printf("%-26s %-26s %2d %5.0f %% %5.0f %% %5.0f %% %5.0f %%  %5.2f  %5.1f %%\n", a.c_str(), b.c_str(), n,
               n ? 100.0 * p[0] / n : 0.0, n ? 100.0 * p[1] / n : 0.0, n ? 100.0 * p[2] / n : 0.0,
@@ -214,7 +215,7 @@ int main(int argc, char** argv) {
   }
   footer("public pairs", open);
   if (const char* dir = std::getenv("RETARGET2D_ARTIFACTS")) {
-    cv::imwrite(std::string(dir) + "/matches.png", contact_sheet(overlays, captions, 2, 950));
+    cv::imwrite(std::string(dir) + "/matches.png", contact_sheet(overlays, captions, 3, 700));
     std::printf("overlays: %s/matches.png\n", dir);
   }
   // How the confidence ranks them: the chance that a right landmark's pair is more confident than a wrong

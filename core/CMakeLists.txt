@@ -44,6 +44,7 @@ add_library(retarget2d_core
   src/motion/corrected_skeleton.cpp
   src/motion/skeleton_tracks.cpp
   src/motion/motion_joints.cpp
+  src/matching/skeleton_graph.cpp
   src/matching/body_plan.cpp
   src/matching/match_skeletons.cpp
   src/matching/paper_matcher.cpp

@@ -1,10 +1,10 @@
 #include "retarget2d/matching/body_plan.h"
 
+#include "retarget2d/matching/skeleton_graph.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
-#include <queue>
 
 namespace retarget2d {
 namespace {
@@ -13,52 +13,7 @@ namespace {
 // reaches forward).
 constexpr double kLegCos = 0.45;
 
-struct Link {
-  int to, bone;
-  double length;
-};
-
-struct Graph {
-  std::vector<std::vector<Link>> next;
-  std::vector<double> bone_r; // mean half-thickness of each bone
-  explicit Graph(const Skeleton& s) : next(s.nodes.size()), bone_r(s.bones.size(), 0.0) {
-    std::map<int, int> index;
-    for (size_t n = 0; n < s.nodes.size(); ++n) index[s.nodes[n].id] = static_cast<int>(n);
-    for (size_t b = 0; b < s.bones.size(); ++b) {
-      const auto& bone = s.bones[b];
-      const int a = index.at(bone.from), c = index.at(bone.to);
-      const double len = std::max(bone_length(bone), 1e-9);
-      next[static_cast<size_t>(a)].push_back({c, static_cast<int>(b), len});
-      next[static_cast<size_t>(c)].push_back({a, static_cast<int>(b), len});
-      bone_r[b] = bone.radius.size() > 0
-                      ? bone.radius.mean()
-                      : 0.5 * (s.nodes[static_cast<size_t>(a)].radius + s.nodes[static_cast<size_t>(c)].radius);
-    }
-  }
-  // Shortest paths from `from` over the bones (restricted to nodes `allowed` when given): distance and the
-  // previous node of each.
-  void paths(int from, std::vector<double>& dist, std::vector<int>& prev,
-             const std::vector<bool>* allowed = nullptr) const {
-    dist.assign(next.size(), std::numeric_limits<double>::infinity());
-    prev.assign(next.size(), -1);
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-    dist[static_cast<size_t>(from)] = 0;
-    queue.push({0, from});
-    while (!queue.empty()) {
-      const auto [d, n] = queue.top();
-      queue.pop();
-      if (d > dist[static_cast<size_t>(n)]) continue;
-      for (const Link& l : next[static_cast<size_t>(n)]) {
-        if (allowed && !(*allowed)[static_cast<size_t>(l.to)]) continue;
-        if (d + l.length < dist[static_cast<size_t>(l.to)]) {
-          dist[static_cast<size_t>(l.to)] = d + l.length, prev[static_cast<size_t>(l.to)] = n;
-          queue.push({d + l.length, l.to});
-        }
-      }
-    }
-  }
-};
+using Link = SkeletonGraph::Link;
 
 Eigen::Vector2d at(const Skeleton& s, int n) {
   return {s.nodes[static_cast<size_t>(n)].x, s.nodes[static_cast<size_t>(n)].y};
@@ -72,7 +27,7 @@ BodyPlan body_plan(const Skeleton& s) {
   plan.role.assign(static_cast<size_t>(N), Role::Other);
   plan.frame = Eigen::MatrixX2d::Zero(N, 2);
   if (N == 0) return plan;
-  const Graph g(s);
+  const SkeletonGraph g(s);
   double R = 0;
   for (const double r : g.bone_r) R = std::max(R, r);
   for (const auto& b : s.bones)

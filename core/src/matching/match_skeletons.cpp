@@ -1,59 +1,19 @@
 #include "retarget2d/matching/match_skeletons.h"
 
 #include "retarget2d/error.h"
+#include "retarget2d/matching/skeleton_graph.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
-#include <queue>
 
 namespace retarget2d {
 namespace {
 
-// Index by node id, neighbours and bone lengths of one skeleton.
-struct Tree {
+// One skeleton as the default matcher reads it.
+struct Tree : SkeletonGraph {
   const Skeleton& s;
-  std::map<int, int> index;
-  std::vector<std::vector<std::pair<int, double>>> next; // (node index, bone length)
-  std::vector<std::vector<int>> bones;                   // bone indices at each node
-  double longest = 0;
-  explicit Tree(const Skeleton& sk) : s(sk), next(sk.nodes.size()), bones(sk.nodes.size()) {
-    for (size_t n = 0; n < s.nodes.size(); ++n) index[s.nodes[n].id] = static_cast<int>(n);
-    for (size_t b = 0; b < s.bones.size(); ++b) {
-      const int a = index.at(s.bones[b].from), c = index.at(s.bones[b].to);
-      const double len = bone_length(s.bones[b]);
-      next[static_cast<size_t>(a)].push_back({c, len});
-      next[static_cast<size_t>(c)].push_back({a, len});
-      bones[static_cast<size_t>(a)].push_back(static_cast<int>(b));
-      bones[static_cast<size_t>(c)].push_back(static_cast<int>(b));
-      longest = std::max(longest, len);
-    }
-  }
-  // Shortest path from `from` to the nearest node flagged in `goal`, as node indices from `from`.
-  std::vector<int> path_to(int from, const std::vector<bool>& goal) const {
-    std::vector<double> dist(next.size(), std::numeric_limits<double>::infinity());
-    std::vector<int> prev(next.size(), -1);
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-    dist[static_cast<size_t>(from)] = 0;
-    queue.push({0, from});
-    while (!queue.empty()) {
-      const auto [d, n] = queue.top();
-      queue.pop();
-      if (d > dist[static_cast<size_t>(n)]) continue;
-      if (goal[static_cast<size_t>(n)] && n != from) {
-        std::vector<int> path;
-        for (int k = n; k != -1; k = prev[static_cast<size_t>(k)]) path.push_back(k);
-        std::reverse(path.begin(), path.end());
-        return path;
-      }
-      for (const auto& [m, len] : next[static_cast<size_t>(n)])
-        if (d + len < dist[static_cast<size_t>(m)])
-          dist[static_cast<size_t>(m)] = d + len, prev[static_cast<size_t>(m)] = n, queue.push({d + len, m});
-    }
-    return {from};
-  }
+  explicit Tree(const Skeleton& sk) : SkeletonGraph(sk), s(sk) {}
   // Directions in which the bones leave node n, as angles in the body frame (along, across), degrees.
   std::vector<double> leaving(int n, const BodyPlan& plan) const {
     const auto& node = s.nodes[static_cast<size_t>(n)];
@@ -61,9 +21,9 @@ struct Tree {
                                   ? Eigen::Vector2d((plan.front - plan.hind).normalized())
                                   : Eigen::Vector2d::UnitX();
     std::vector<double> out;
-    for (const int b : bones[static_cast<size_t>(n)]) {
-      const auto& path = s.bones[static_cast<size_t>(b)].path;
-      const bool forward = s.bones[static_cast<size_t>(b)].from == node.id;
+    for (const Link& l : next[static_cast<size_t>(n)]) {
+      const auto& path = s.bones[static_cast<size_t>(l.bone)].path;
+      const bool forward = s.bones[static_cast<size_t>(l.bone)].from == node.id;
       const Eigen::Index k = std::min<Eigen::Index>(path.rows() - 1, std::max<Eigen::Index>(1, path.rows() / 4));
       const Eigen::Vector2d d =
           path.row(forward ? k : path.rows() - 1 - k).transpose() - Eigen::Vector2d(node.x, node.y);
@@ -73,33 +33,10 @@ struct Tree {
   }
   double length_sum(int n) const {
     double sum = 0;
-    for (const auto& [m, len] : next[static_cast<size_t>(n)]) sum += len;
+    for (const Link& l : next[static_cast<size_t>(n)]) sum += l.length;
     return longest > 0 ? sum / longest : 0;
   }
 };
-
-double angle_gap(double a, double b) {
-  const double d = std::fmod(std::abs(a - b), 360.0);
-  return std::min(d, 360 - d);
-}
-
-// The paper's step 1 (eqs. 4 to 6): the share of the reference node's bones whose leaving angle has a
-// partner among the target node's within 50 degrees, lines paired greedily by smallest difference.
-double angular_agreement(std::vector<double> a, std::vector<double> b) {
-  if (a.empty()) return b.empty() ? 1.0 : 0.0;
-  int agree = 0;
-  while (!a.empty() && !b.empty()) {
-    double best = INFINITY;
-    size_t i = 0, j = 0;
-    for (size_t x = 0; x < a.size(); ++x)
-      for (size_t y = 0; y < b.size(); ++y)
-        if (angle_gap(a[x], b[y]) < best) best = angle_gap(a[x], b[y]), i = x, j = y;
-    if (best >= 50) break;
-    ++agree;
-    a.erase(a.begin() + static_cast<long>(i)), b.erase(b.begin() + static_cast<long>(j));
-  }
-  return agree / static_cast<double>(agree + a.size());
-}
 
 } // namespace
 
@@ -159,9 +96,9 @@ SkeletonMatch match_skeletons(const Skeleton& reference, const Skeleton& target,
   auto positions = [](const Tree& T, const std::vector<int>& path) {
     std::vector<double> at(path.size(), 0.0);
     for (size_t k = 1; k < path.size(); ++k)
-      for (const auto& [m, len] : T.next[static_cast<size_t>(path[k - 1])])
-        if (m == path[k]) {
-          at[k] = at[k - 1] + len;
+      for (const auto& l : T.next[static_cast<size_t>(path[k - 1])])
+        if (l.to == path[k]) {
+          at[k] = at[k - 1] + l.length;
           break;
         }
     for (double& x : at) x /= std::max(at.back(), 1e-12);
@@ -212,7 +149,7 @@ SkeletonMatch match_skeletons(const Skeleton& reference, const Skeleton& target,
     if (t < 0) continue;
     NodePair p;
     p.reference = reference.nodes[r].id, p.target = target.nodes[static_cast<size_t>(t)].id;
-    p.step1 = 1 + 4 * angular_agreement(A.leaving(static_cast<int>(r), P), B.leaving(t, Q));
+    p.step1 = 1 + 4 * angles_agreeing(A.leaving(static_cast<int>(r), P), B.leaving(t, Q), 50);
     p.step2 = 1 + 4 * std::exp(-3 * std::abs(A.length_sum(static_cast<int>(r)) - B.length_sum(t)));
     p.score = o.eta * p.step1 + o.gamma * p.step2;
     // Confidence: how well the two nodes agree by the paper's own cues (measured: the angle cue ranks right

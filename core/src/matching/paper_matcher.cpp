@@ -1,6 +1,7 @@
 #include "retarget2d/matching/paper_matcher.h"
 
 #include "retarget2d/error.h"
+#include "retarget2d/matching/skeleton_graph.h"
 #include "retarget2d/skeleton/node_labels.h"
 
 #include <Eigen/Eigenvalues>
@@ -108,29 +109,6 @@ Frame frame_of(const Skeleton& s, int flip) {
   return f;
 }
 
-double gap(double a, double b) {
-  const double d = std::fmod(std::abs(a - b), 360.0);
-  return std::min(d, 360 - d);
-}
-
-// Step 1 (eqs. 4 to 6): lines paired by smallest angle difference; P = agreeing lines / lines of s.
-double step1(std::vector<double> a, std::vector<double> b) {
-  if (a.empty()) return 0;
-  const double lines = static_cast<double>(a.size());
-  int agree = 0;
-  while (!a.empty() && !b.empty()) {
-    double best = INFINITY;
-    size_t i = 0, j = 0;
-    for (size_t x = 0; x < a.size(); ++x)
-      for (size_t y = 0; y < b.size(); ++y)
-        if (gap(a[x], b[y]) < best) best = gap(a[x], b[y]), i = x, j = y;
-    if (best >= kMinD) break;
-    ++agree;
-    a.erase(a.begin() + static_cast<long>(i)), b.erase(b.begin() + static_cast<long>(j));
-  }
-  return agree / lines;
-}
-
 // Step 2 (eq. 7): sub-node lengths paired largest to largest; an unpaired one counts whole.
 double step2(const std::vector<std::pair<int, double>>& x, const std::vector<std::pair<int, double>>& y) {
   std::vector<double> a, b;
@@ -177,7 +155,7 @@ Result run(const Skeleton& A, const Skeleton& B, const Frame& fa, const Frame& f
     for (size_t i = 0; i < rs.size(); ++i) {
       std::vector<double> p, d;
       for (const int t : ts) {
-        p.push_back(step1(fa.angles[static_cast<size_t>(rs[i])], fb.angles[static_cast<size_t>(t)]));
+        p.push_back(angles_agreeing(fa.angles[static_cast<size_t>(rs[i])], fb.angles[static_cast<size_t>(t)], kMinD));
         d.push_back(step2(fa.next[static_cast<size_t>(rs[i])], fb.next[static_cast<size_t>(t)]));
       }
       const std::vector<double> r1 = ranks(p, true), r2 = ranks(d, false);

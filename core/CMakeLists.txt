@@ -48,6 +48,7 @@ add_library(retarget2d_core
   src/matching/body_plan.cpp
   src/matching/match_skeletons.cpp
   src/matching/paper_matcher.cpp
+  src/transfer/deformation_solver.cpp
 )
 add_library(retarget2d::core ALIAS retarget2d_core)
 target_include_directories(retarget2d_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -60,6 +61,11 @@ target_compile_definitions(retarget2d_core PUBLIC _USE_MATH_DEFINES)
 # CGAL only where the mesher lives: it is the slowest header set to compile.
 set_source_files_properties(src/mesh/triangulate_outline.cpp PROPERTIES COMPILE_OPTIONS "-Wno-unused-parameter")
 target_link_libraries(retarget2d_core PRIVATE CGAL::CGAL)
+# CHOLMOD (SuiteSparse) for the cached deformation solve; Debian's SuiteSparse ships no CMake config.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+target_include_directories(retarget2d_core SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(retarget2d_core PUBLIC ${CHOLMOD_LIBRARY})
 
 add_executable(retarget2d cli/main.cpp cli/mesh_command.cpp cli/skeleton_command.cpp cli/draw_command.cpp
   cli/joints_command.cpp cli/match_command.cpp)

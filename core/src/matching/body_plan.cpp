@@ -258,6 +258,10 @@ BodyPlan body_plan(const Skeleton& s) {
   for (const int f : plan.hind_feet)
     for (const Limb& l : limbs)
       if (l.end == f) mark(f, l.attach, Role::HindLeg);
+  // The other end of a foot (a heel beside the toe) belongs to its leg too.
+  for (size_t i = 0; i < limbs.size(); ++i)
+    if (leg[i] && !foot[i])
+      mark(limbs[i].end, limbs[i].attach, along(limbs[i].attach) >= 0.5 ? Role::FrontLeg : Role::HindLeg);
   if (head >= 0) {
     // The head is the biggest limb at the front; its tip is the muzzle, the end of that head whose last
     // stretch (from the junction it leaves, through any connection nodes) is thickest (length * r^2): ears,

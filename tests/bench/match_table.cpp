@@ -164,8 +164,8 @@ int main(int argc, char** argv) {
   const auto found = argc > 1 ? std::optional<std::string>(argv[1]) : test::shared_data();
   Totals six;
   header("the project's six pairs (landmarks right, in %)");
-  auto drawn = [](const std::string& animal) {
-    const DrawnCharacter c = draw_character(animal_anatomy(animal), 1000);
+  auto drawn = [](const std::string& animal, unsigned seed = 0) {
+    const DrawnCharacter c = draw_character(animal_anatomy(animal, seed), 1000);
     cv::Mat mask;
     cv::extractChannel(c.image, mask, 3);
     Landmarks l;
@@ -184,6 +184,26 @@ int main(int argc, char** argv) {
                                                                              {"panther", "wolf"}})
     row(a, b, drawn(a), drawn(b), six);
   footer("six pairs", six);
+  // Randomised populations: the same six pairs with each character drawn with new proportions and pose
+  // (seeds 1 to 4: legs, thickness, neck, head, short or no tails, standing to galloping).
+  Totals random;
+  std::printf("randomised populations (seeds 1 to 4 of both characters)\n");
+  for (unsigned seed = 1; seed <= 4; ++seed)
+    for (const auto& [a, b] : std::vector<std::pair<std::string, std::string>>{{"horse", "camel"},
+                                                                               {"horse", "goat"},
+                                                                               {"horse", "deer"},
+                                                                               {"panther", "cat"},
+                                                                               {"panther", "lion"},
+                                                                               {"panther", "wolf"}}) {
+      const Side ra = drawn(a, seed), tb = drawn(b, seed + 10);
+      const size_t keep = ranked.size(), shown = overlays.size();
+      const SkeletonMatch m = match_skeletons(ra.skeleton, tb.skeleton);
+      const auto [r, n] = score(m, ra, tb);
+      ranked.resize(keep), overlays.resize(shown), captions.resize(shown);
+      random.right[3] += r, random.reach += n;
+    }
+  std::printf("%-53s %2d default matcher %5.1f %% (%d/%d)\n\n", "randomised pairs", random.reach,
+              random.reach ? 100.0 * random.right[3] / random.reach : 0.0, random.right[3], random.reach);
   if (!found) {
     std::printf("public pairs: skipped (no ../shared/data)\n");
     return 0;

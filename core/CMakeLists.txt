@@ -49,6 +49,7 @@ add_library(retarget2d_core
   src/matching/match_skeletons.cpp
   src/matching/paper_matcher.cpp
   src/transfer/deformation_solver.cpp
+  src/transfer/bone_changes.cpp
 )
 add_library(retarget2d::core ALIAS retarget2d_core)
 target_include_directories(retarget2d_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,0 +1,28 @@
+#include "retarget2d/transfer/bone_changes.h"
+
+#include <cmath>
+
+namespace retarget2d {
+
+std::vector<BoneChange> bone_changes(const Eigen::MatrixX2d& base, const Eigen::MatrixX2d& frame,
+                                     const Eigen::MatrixX2i& bones, const Beta& beta) {
+  std::vector<BoneChange> out(static_cast<size_t>(bones.rows()));
+  for (Eigen::Index b = 0; b < bones.rows(); ++b) {
+    const Eigen::Vector2d d0 = (base.row(bones(b, 1)) - base.row(bones(b, 0))).transpose();
+    const Eigen::Vector2d d1 = (frame.row(bones(b, 1)) - frame.row(bones(b, 0))).transpose();
+    BoneChange& c = out[static_cast<size_t>(b)];
+    if (d0.norm() <= 0) continue; // a bone of no length keeps the identity
+    c.alpha = d1.norm() / d0.norm();
+    c.theta = std::atan2(d0.x() * d1.y() - d0.y() * d1.x(), d0.dot(d1));
+    const double across = beta.kind == Beta::One ? 1.0 : beta.kind == Beta::Alpha ? c.alpha : beta.value;
+    Eigen::Matrix2d U;
+    U.col(0) = d0.normalized();
+    U.col(1) = Eigen::Vector2d(-U(1, 0), U(0, 0));
+    Eigen::Matrix2d R;
+    R << std::cos(c.theta), -std::sin(c.theta), std::sin(c.theta), std::cos(c.theta);
+    c.M = R * U * Eigen::Vector2d(c.alpha, across).asDiagonal() * U.transpose();
+  }
+  return out;
+}
+
+} // namespace retarget2d

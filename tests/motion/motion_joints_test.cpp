@@ -112,11 +112,11 @@ TEST(MotionJoints, TheProjectsMotionsFindTheirBendingJoints) {
     }
     std::cout << name << ": bending joints found " << here << "/" << t.bending.size() << ", spurious nodes " << spurious
               << ", parts " << m.parts.maxCoeff() + 1 << (missed.empty() ? "" : "; missed:") << missed << "\n";
-    EXPECT_LE(spurious, 8) << name; // six limbs: four legs, neck and head, tail
+    EXPECT_LE(spurious, 6) << name; // at most one per limb: four legs, neck and head, tail
     bending += static_cast<int>(t.bending.size()), found += here;
   }
   std::cout << "bending joints found " << found << "/" << bending << "\n";
-  // Measured: 73/94. The near shoulder is nearly always missed: shoulder blade and upper arm move as one part.
+  // Measured: 75/94. The near shoulder is nearly always missed: shoulder blade and upper arm move as one part.
   EXPECT_GE(found, 0.75 * bending);
 }
 

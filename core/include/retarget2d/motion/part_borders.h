@@ -23,7 +23,7 @@ struct PartBorder {
 struct PartBordersOptions {
   // A joint turns by at least this many degrees over the motion, about a hinge within `reach` thicknesses
   // of the border's middle, and either
-  double turn = 5;
+  double turn = 10;
   double reach = 1.5;
   // ... cuts across a limb: a border at most `seam` thicknesses long, whose hinge stays put on both parts
   // within `loose` thicknesses (RMS; real meshes bend within a part);

@@ -176,25 +176,14 @@ int main(int argc, char** argv) {
     for (const auto& p : c.hind_hooves) l.items.push_back({"hind", p});
     return side_of(mask > 127, l, c.image);
   };
-  for (const auto& [a, b] : std::vector<std::pair<std::string, std::string>>{{"horse", "camel"},
-                                                                             {"horse", "goat"},
-                                                                             {"horse", "deer"},
-                                                                             {"panther", "cat"},
-                                                                             {"panther", "lion"},
-                                                                             {"panther", "wolf"}})
-    row(a, b, drawn(a), drawn(b), six);
+  for (const auto& [a, b] : paper_pairs()) row(a, b, drawn(a), drawn(b), six);
   footer("six pairs", six);
   // Randomised populations: the same six pairs with each character drawn with new proportions and pose
   // (seeds 1 to 4: legs, thickness, neck, head, short or no tails, standing to galloping).
   Totals random;
   std::printf("randomised populations (seeds 1 to 4 of both characters)\n");
   for (unsigned seed = 1; seed <= 4; ++seed)
-    for (const auto& [a, b] : std::vector<std::pair<std::string, std::string>>{{"horse", "camel"},
-                                                                               {"horse", "goat"},
-                                                                               {"horse", "deer"},
-                                                                               {"panther", "cat"},
-                                                                               {"panther", "lion"},
-                                                                               {"panther", "wolf"}}) {
+    for (const auto& [a, b] : paper_pairs()) {
       const Side ra = drawn(a, seed), tb = drawn(b, seed + 10);
       const size_t keep = ranked.size(), shown = overlays.size();
       const SkeletonMatch m = match_skeletons(ra.skeleton, tb.skeleton);

@@ -117,12 +117,7 @@ TEST(MatchSkeletons, SkeletonsWithoutJunctionsStillGetABestEffortMatch) {
 // a target node whose nearest landmark is of the same kind, within 10 %.
 TEST(MatchSkeletons, ThePapersSixPairsOnTheProjectsCharacters) {
   int right = 0, total = 0;
-  for (const auto& [a, b] : std::vector<std::pair<std::string, std::string>>{{"horse", "camel"},
-                                                                             {"horse", "goat"},
-                                                                             {"horse", "deer"},
-                                                                             {"panther", "cat"},
-                                                                             {"panther", "lion"},
-                                                                             {"panther", "wolf"}}) {
+  for (const auto& [a, b] : paper_pairs()) {
     const DrawnCharacter ca = draw_character(animal_anatomy(a), 800), cb = draw_character(animal_anatomy(b), 800);
     auto marks = [](const DrawnCharacter& c) {
       std::vector<std::pair<std::string, Eigen::Vector2d>> m{{"head", c.head_tip}};

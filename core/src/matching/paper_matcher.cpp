@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <numeric>
 
 namespace retarget2d {
@@ -67,17 +66,8 @@ std::vector<int> assign(const Eigen::MatrixXd& w) {
   return out;
 }
 
-// A skeleton's nodes in its PCA frame: leaving angles (degrees) and normalised bone lengths to neighbours.
-struct Frame {
-  std::vector<std::vector<double>> angles;               // per node index
-  std::vector<std::vector<std::pair<int, double>>> next; // per node index: (neighbour index, length / longest bone)
-  std::map<int, int> index;
-};
-
-Frame frame_of(const Skeleton& s, int flip) {
-  Frame f;
-  for (size_t n = 0; n < s.nodes.size(); ++n) f.index[s.nodes[n].id] = static_cast<int>(n);
-  // PCA of the skeleton's points: the angle of the dominant axis.
+// The angle (degrees) of a skeleton's principal axis: PCA of its nodes and path points.
+double principal_angle(const Skeleton& s) {
   std::vector<Eigen::Vector2d> pts;
   for (const auto& b : s.bones)
     for (Eigen::Index k = 0; k < b.path.rows(); ++k) pts.emplace_back(b.path(k, 0), b.path(k, 1));
@@ -86,34 +76,36 @@ Frame frame_of(const Skeleton& s, int flip) {
   for (const auto& p : pts) mean += p / static_cast<double>(pts.size());
   Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
   for (const auto& p : pts) cov += (p - mean) * (p - mean).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
-  const Eigen::Vector2d axis = eig.eigenvectors().col(1);
-  const double rotation = std::atan2(axis.y(), axis.x()) * 180 / M_PI;
-  double longest = 0;
-  for (const auto& b : s.bones) longest = std::max(longest, bone_length(b));
-  f.angles.resize(s.nodes.size());
-  f.next.resize(s.nodes.size());
+  const Eigen::Vector2d axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvectors().col(1);
+  return std::atan2(axis.y(), axis.x()) * 180 / M_PI;
+}
+
+// Every node's leaving angles (degrees, [0, 360)) in the skeleton's PCA frame, in one of its four flips.
+std::vector<std::vector<double>> frame_angles(const Skeleton& s, double rotation, int flip) {
+  std::vector<std::vector<double>> out(s.nodes.size());
   for (size_t n = 0; n < s.nodes.size(); ++n)
     for (double a : leaving_angles(s, s.nodes[n].id, 1.5, 1.0)) {
       a -= rotation;
       if (flip & 1) a = 180 - a; // mirror along the axis
       if (flip & 2) a = -a;      // mirror across it
-      f.angles[n].push_back(std::fmod(std::fmod(a, 360.0) + 360.0, 360.0));
+      out[n].push_back(std::fmod(std::fmod(a, 360.0) + 360.0, 360.0));
     }
-  for (const auto& b : s.bones) {
-    const int a = f.index.at(b.from), c = f.index.at(b.to);
-    const double len = longest > 0 ? bone_length(b) / longest : 0;
-    f.next[static_cast<size_t>(a)].push_back({c, len});
-    f.next[static_cast<size_t>(c)].push_back({a, len});
-  }
-  return f;
+  return out;
 }
 
-// Step 2 (eq. 7): sub-node lengths paired largest to largest; an unpaired one counts whole.
-double step2(const std::vector<std::pair<int, double>>& x, const std::vector<std::pair<int, double>>& y) {
+// A side of the match: its skeleton, its graph and its nodes' angles in the frame tried.
+struct Side {
+  const Skeleton& s;
+  const SkeletonGraph& g;
+  std::vector<std::vector<double>> angles;
+};
+
+// Step 2 (eq. 7): sub-node lengths, normalised by each skeleton's longest bone, paired largest to largest;
+// an unpaired one counts whole.
+double step2(const SkeletonGraph& gx, int x, const SkeletonGraph& gy, int y) {
   std::vector<double> a, b;
-  for (const auto& [n, l] : x) a.push_back(l);
-  for (const auto& [n, l] : y) b.push_back(l);
+  for (const auto& l : gx.next[static_cast<size_t>(x)]) a.push_back(l.length / gx.longest);
+  for (const auto& l : gy.next[static_cast<size_t>(y)]) b.push_back(l.length / gy.longest);
   std::sort(a.rbegin(), a.rend()), std::sort(b.rbegin(), b.rend());
   double d = 0;
   for (size_t k = 0; k < std::max(a.size(), b.size()); ++k)
@@ -137,15 +129,17 @@ struct Result {
   double total = 0;
 };
 
-Result run(const Skeleton& A, const Skeleton& B, const Frame& fa, const Frame& fb, const MatchOptions& o) {
+Result run(const Side& a, const Side& b, const MatchOptions& o) {
+  const Skeleton &A = a.s, &B = b.s;
   const size_t na = A.nodes.size(), nb = B.nodes.size();
   std::vector<int> partner(na, -1);
   std::vector<bool> taken(nb, false);
   Result out;
   std::vector<double> w1s(na, 0), w2s(na, 0);
   for (const auto& [r, t] : o.fixed)
-    if (fa.index.count(r) && fb.index.count(t)) {
-      partner[static_cast<size_t>(fa.index.at(r))] = fb.index.at(t), taken[static_cast<size_t>(fb.index.at(t))] = true;
+    if (a.g.index.count(r) && b.g.index.count(t)) {
+      partner[static_cast<size_t>(a.g.index.at(r))] = b.g.index.at(t),
+      taken[static_cast<size_t>(b.g.index.at(t))] = true;
     }
   // Matches reference nodes `rs` to target nodes `ts` (both of one label) by w_total, optimally.
   auto match = [&](const std::vector<int>& rs, const std::vector<int>& ts) {
@@ -155,8 +149,8 @@ Result run(const Skeleton& A, const Skeleton& B, const Frame& fa, const Frame& f
     for (size_t i = 0; i < rs.size(); ++i) {
       std::vector<double> p, d;
       for (const int t : ts) {
-        p.push_back(angles_agreeing(fa.angles[static_cast<size_t>(rs[i])], fb.angles[static_cast<size_t>(t)], kMinD));
-        d.push_back(step2(fa.next[static_cast<size_t>(rs[i])], fb.next[static_cast<size_t>(t)]));
+        p.push_back(angles_agreeing(a.angles[static_cast<size_t>(rs[i])], b.angles[static_cast<size_t>(t)], kMinD));
+        d.push_back(step2(a.g, rs[i], b.g, t));
       }
       const std::vector<double> r1 = ranks(p, true), r2 = ranks(d, false);
       for (size_t j = 0; j < ts.size(); ++j) {
@@ -182,14 +176,16 @@ Result run(const Skeleton& A, const Skeleton& B, const Frame& fa, const Frame& f
     return v;
   };
   // The nodes of `label` reached from node n along its lines, not passing another node of the label.
-  auto reached = [&](const Frame& f, const Skeleton& s, int n, char label) {
+  auto reached = [&](const Side& side, int n, char label) {
+    const Skeleton& s = side.s;
     std::vector<int> out, stack{n};
     std::vector<bool> seen(s.nodes.size(), false);
     seen[static_cast<size_t>(n)] = true;
     while (!stack.empty()) {
       const int x = stack.back();
       stack.pop_back();
-      for (const auto& [y, len] : f.next[static_cast<size_t>(x)]) {
+      for (const auto& l : side.g.next[static_cast<size_t>(x)]) {
+        const int y = l.to;
         if (seen[static_cast<size_t>(y)]) continue;
         seen[static_cast<size_t>(y)] = true;
         if (s.nodes[static_cast<size_t>(y)].label == label)
@@ -207,9 +203,9 @@ Result run(const Skeleton& A, const Skeleton& B, const Frame& fa, const Frame& f
     for (size_t r = 0; r < na; ++r) {
       if (partner[r] < 0 || A.nodes[r].label == 'E') continue;
       std::vector<int> rs, ts;
-      for (const int x : reached(fa, A, static_cast<int>(r), label))
+      for (const int x : reached(a, static_cast<int>(r), label))
         if (partner[static_cast<size_t>(x)] < 0) rs.push_back(x);
-      for (const int y : reached(fb, B, partner[r], label))
+      for (const int y : reached(b, partner[r], label))
         if (!taken[static_cast<size_t>(y)]) ts.push_back(y);
       match(rs, ts);
     }
@@ -237,11 +233,13 @@ SkeletonMatch match_skeletons_paper(const Skeleton& reference, const Skeleton& t
     if (std::none_of(target.nodes.begin(), target.nodes.end(), [&](const auto& n) { return n.id == t; }))
       throw InputError("pairs: the target has no node " + std::to_string(t));
   }
-  const Frame fa = frame_of(reference, 0);
+  const SkeletonGraph ga(reference), gb(target);
+  const Side a{reference, ga, frame_angles(reference, principal_angle(reference), 0)};
+  const double turn = principal_angle(target);
   Result best;
   best.total = -1;
   for (int flip = 0; flip < 4; ++flip) {
-    Result r = run(reference, target, fa, frame_of(target, flip), o);
+    Result r = run(a, Side{target, gb, frame_angles(target, turn, flip)}, o);
     if (r.total > best.total) best = r;
   }
   SkeletonMatch out;
@@ -249,25 +247,14 @@ SkeletonMatch match_skeletons_paper(const Skeleton& reference, const Skeleton& t
   out.pairs = best.pairs;
   for (const auto& p : out.pairs) out.confidence += p.confidence / static_cast<double>(out.pairs.size());
   out.measure_c = best.total / (5.0 * std::max<size_t>(1, reference.nodes.size()));
-  // Unmatched target nodes follow a matched node joined to them (the first found along their lines).
-  std::map<int, bool> matched;
-  for (const auto& p : out.pairs) matched[p.target] = true;
-  const Frame fb = frame_of(target, 0);
+  // Unmatched target nodes follow the nearest matched node along the skeleton (paper 2.4).
+  std::vector<bool> matched(target.nodes.size(), false);
+  for (const auto& p : out.pairs) matched[static_cast<size_t>(gb.index.at(p.target))] = true;
   for (size_t t = 0; t < target.nodes.size(); ++t) {
-    if (matched.count(target.nodes[t].id)) continue;
-    std::vector<int> stack{static_cast<int>(t)};
-    std::vector<bool> seen(target.nodes.size(), false);
-    seen[t] = true;
-    while (!stack.empty()) {
-      const int x = stack.front();
-      stack.erase(stack.begin());
-      if (matched.count(target.nodes[static_cast<size_t>(x)].id)) {
-        out.followers.emplace_back(target.nodes[t].id, target.nodes[static_cast<size_t>(x)].id);
-        break;
-      }
-      for (const auto& [y, len] : fb.next[static_cast<size_t>(x)])
-        if (!seen[static_cast<size_t>(y)]) seen[static_cast<size_t>(y)] = true, stack.push_back(y);
-    }
+    if (matched[t]) continue;
+    const std::vector<int> path = gb.path_to(static_cast<int>(t), matched);
+    if (path.size() > 1)
+      out.followers.emplace_back(target.nodes[t].id, target.nodes[static_cast<size_t>(path.back())].id);
   }
   return out;
 }

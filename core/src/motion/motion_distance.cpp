@@ -47,18 +47,18 @@ MotionDistance motion_distance(const Sequence& sequence, const MotionDistanceOpt
   const FaceEdges& e = out.edges;
   const Eigen::Index E = e.faces.rows(), T = static_cast<Eigen::Index>(sequence.frames.size());
 
-  const Eigen::ArrayXd area = signed_areas(V0, F).array().abs();
-  // det F is the area ratio; with the base's orientation it is negative on a flipped face.
-  auto counts = [&](const Eigen::MatrixX4d& G) {
-    const Eigen::ArrayXd det = G.col(0).array() * G.col(3).array() - G.col(1).array() * G.col(2).array();
+  const Eigen::ArrayXd base_area = signed_areas(V0, F).array(), area = base_area.abs();
+  // det F is the signed area ratio: negative on a flipped face, near zero on a collapsed one.
+  auto counts = [&](const Eigen::MatrixX2d& V) {
+    const Eigen::ArrayXd det = signed_areas(V, F).array() / base_area;
     return ((det >= o.collapse) && (det <= 1 / o.collapse)).eval();
   };
 
-  // First pass: which frames the mesh can follow (only determinants).
+  // First pass: which frames the mesh can follow (only area ratios).
   out.frame_used.assign(static_cast<size_t>(T), false);
   out.folded.resize(T);
   for (Eigen::Index t = 0; t < T; ++t) {
-    const auto ok = counts(deformation_gradients(inverses, F, sequence.frames[static_cast<size_t>(t)]));
+    const auto ok = counts(sequence.frames[static_cast<size_t>(t)]);
     out.folded(t) = (ok.cast<double>() * -1 + 1).matrix().dot(area.matrix()) / area.sum();
     out.frame_used[static_cast<size_t>(t)] = out.folded(t) <= o.fold;
   }
@@ -72,8 +72,9 @@ MotionDistance motion_distance(const Sequence& sequence, const MotionDistanceOpt
   Eigen::ArrayXXd best = Eigen::ArrayXXd::Constant(E, k, -1);
   for (Eigen::Index t = 0; t < T; ++t) {
     if (!out.frame_used[static_cast<size_t>(t)]) continue;
-    const Eigen::MatrixX4d G = deformation_gradients(inverses, F, sequence.frames[static_cast<size_t>(t)]);
-    const auto ok = counts(G);
+    const Eigen::MatrixX2d& V = sequence.frames[static_cast<size_t>(t)];
+    const Eigen::MatrixX4d G = deformation_gradients(inverses, F, V);
+    const auto ok = counts(V);
     for (Eigen::Index i = 0; i < E; ++i) {
       const int a = e.faces(i, 0), b = e.faces(i, 1);
       if (!ok(a) || !ok(b)) continue;

@@ -32,7 +32,7 @@ struct Build {
   double tail = 0.6, tail_r0 = 0.06, tail_r1 = 0.035, tail_angle0 = 115, tail_angle1 = 100;
   Tone tail_tone = Tone::Mane;
   bool paws = false, paces = false;
-  std::array<cv::Scalar, 5> colours; // coat, shade, dark (outline, hooves), mane, light
+  std::array<cv::Scalar, 5> colours;            // coat, shade, dark (outline, hooves), mane, light
   std::vector<Segment> before_head, after_head; // features, drawn behind or over the head
 };
 
@@ -203,7 +203,7 @@ Build cat() {
   b.body_r = 0.2, b.leg = 0.82, b.leg_r = 0.75;
   b.head = 0.26, b.head_r0 = 0.17, b.head_r1 = 0.075;
   b.ear = 0.1, b.ear_angle = -82, b.ear_r0 = 0.065, b.ear_r1 = 0.01, b.two_ears = true; // pointed
-  b.tail_angle0 = 200, b.tail_angle1 = 255; // held up
+  b.tail_angle0 = 200, b.tail_angle1 = 255;                                             // held up
   b.colours = {cv::Scalar(60, 140, 228), cv::Scalar(40, 100, 178), cv::Scalar(40, 40, 48), cv::Scalar(35, 85, 170),
                cv::Scalar(225, 235, 245)};
   return b;
@@ -227,8 +227,8 @@ Build wolf() {
   Build b = felid();
   b.body_r = 0.23, b.leg = 1.0, b.leg_r = 0.85;
   b.neck = 0.42, b.neck_angle = -38, b.neck_r = 0.11;
-  b.head = 0.44, b.head_angle = 24, b.head_r0 = 0.14, b.head_r1 = 0.045; // a long, narrow muzzle
-  b.ear = 0.13, b.ear_angle = -85, b.ear_r0 = 0.07, b.ear_r1 = 0.008, b.two_ears = true; // tall, pointed
+  b.head = 0.44, b.head_angle = 24, b.head_r0 = 0.14, b.head_r1 = 0.045;                       // a long, narrow muzzle
+  b.ear = 0.13, b.ear_angle = -85, b.ear_r0 = 0.07, b.ear_r1 = 0.008, b.two_ears = true;       // tall, pointed
   b.tail = 0.8, b.tail_r0 = 0.07, b.tail_r1 = 0.035, b.tail_angle0 = 140, b.tail_angle1 = 118; // bushy, hanging
   b.colours = {cv::Scalar(128, 130, 135), cv::Scalar(95, 97, 102), cv::Scalar(40, 40, 45), cv::Scalar(170, 175, 180),
                cv::Scalar(215, 220, 225)};
@@ -256,6 +256,11 @@ Build animal_build(const std::string& animal) {
 
 std::vector<std::string> animal_names() {
   return {"horse", "camel", "goat", "deer", "panther", "cat", "lion", "wolf"};
+}
+
+std::vector<std::pair<std::string, std::string>> paper_pairs() {
+  return {{"horse", "camel"}, {"horse", "goat"},   {"horse", "deer"},
+          {"panther", "cat"}, {"panther", "lion"}, {"panther", "wolf"}};
 }
 
 Anatomy animal_anatomy(const std::string& animal, unsigned seed) {

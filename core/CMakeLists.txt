@@ -4,6 +4,7 @@ add_library(retarget2d_core
   src/mesh/outline.cpp
   src/mesh/triangulate_outline.cpp
   src/mesh/mesh.cpp
+  src/mesh/face_locator.cpp
   src/mesh/mesh_quality.cpp
   src/mesh/mesh_from_image.cpp
   src/mesh/cotan_laplacian.cpp
@@ -11,6 +12,8 @@ add_library(retarget2d_core
   src/io/atomic_file.cpp
   src/io/mesh_io.cpp
   src/io/image_io.cpp
+  src/io/video_io.cpp
+  src/io/run_export.cpp
   src/io/text_file.cpp
   src/io/skeleton_json.cpp
   src/io/sequence_io.cpp
@@ -50,6 +53,8 @@ add_library(retarget2d_core
   src/matching/paper_matcher.cpp
   src/transfer/deformation_solver.cpp
   src/transfer/bone_changes.cpp
+  src/transfer/triangle_bones.cpp
+  src/transfer/retargeter.cpp
 )
 add_library(retarget2d::core ALIAS retarget2d_core)
 target_include_directories(retarget2d_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -69,5 +74,5 @@ target_include_directories(retarget2d_core SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR}
 target_link_libraries(retarget2d_core PUBLIC ${CHOLMOD_LIBRARY})
 
 add_executable(retarget2d cli/main.cpp cli/mesh_command.cpp cli/skeleton_command.cpp cli/draw_command.cpp
-  cli/joints_command.cpp cli/match_command.cpp)
+  cli/joints_command.cpp cli/match_command.cpp cli/run_command.cpp)
 target_link_libraries(retarget2d PRIVATE retarget2d::core CLI11::CLI11 nlohmann_json::nlohmann_json retarget2d_warnings)

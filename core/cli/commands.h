@@ -56,4 +56,13 @@ struct MatchArgs {
 };
 int match_command(const MatchArgs& args);
 
+struct RunArgs {
+  std::string reference, target, output, pairs, beta = "one", transfer = "rotations", matcher = "default";
+  std::string formats = "obj,png,mp4";
+  int triangles = 2000;
+  double root_scale = 0, eta = 0.5, gamma = 0.5;
+  bool json = false;
+};
+int run_command(const RunArgs& args);
+
 } // namespace retarget2d::cli

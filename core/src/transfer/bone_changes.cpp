@@ -14,15 +14,24 @@ std::vector<BoneChange> bone_changes(const Eigen::MatrixX2d& base, const Eigen::
     if (d0.norm() <= 0) continue; // a bone of no length keeps the identity
     c.alpha = d1.norm() / d0.norm();
     c.theta = std::atan2(d0.x() * d1.y() - d0.y() * d1.x(), d0.dot(d1));
-    const double across = beta.kind == Beta::One ? 1.0 : beta.kind == Beta::Alpha ? c.alpha : beta.value;
-    Eigen::Matrix2d U;
-    U.col(0) = d0.normalized();
-    U.col(1) = Eigen::Vector2d(-U(1, 0), U(0, 0));
-    Eigen::Matrix2d R;
-    R << std::cos(c.theta), -std::sin(c.theta), std::sin(c.theta), std::cos(c.theta);
-    c.M = R * U * Eigen::Vector2d(c.alpha, across).asDiagonal() * U.transpose();
+    c.M = bone_matrix(c.theta, c.alpha, across_scale(beta, c.alpha), d0);
   }
   return out;
+}
+
+double across_scale(const Beta& beta, double alpha) {
+  return beta.kind == Beta::One ? 1.0 : beta.kind == Beta::Alpha ? alpha : beta.value;
+}
+
+Eigen::Matrix2d bone_matrix(double theta, double alpha, double across, const Eigen::Vector2d& direction) {
+  Eigen::Matrix2d U = Eigen::Matrix2d::Identity();
+  if (direction.norm() > 0) {
+    U.col(0) = direction.normalized();
+    U.col(1) = Eigen::Vector2d(-U(1, 0), U(0, 0));
+  }
+  Eigen::Matrix2d R;
+  R << std::cos(theta), -std::sin(theta), std::sin(theta), std::cos(theta);
+  return R * U * Eigen::Vector2d(alpha, across).asDiagonal() * U.transpose();
 }
 
 } // namespace retarget2d

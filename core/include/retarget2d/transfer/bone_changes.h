@@ -24,4 +24,12 @@ struct BoneChange {
 std::vector<BoneChange> bone_changes(const Eigen::MatrixX2d& base, const Eigen::MatrixX2d& frame,
                                      const Eigen::MatrixX2i& bones, const Beta& beta = {});
 
+
+// The scale across a bone that `beta` asks for, given the bone's length ratio alpha.
+double across_scale(const Beta& beta, double alpha);
+
+// M = R(theta) U diag(alpha, across) U^T, U = [u n] with u the unit `direction` of the bone in its base pose
+// and n its normal: the change of one bone in its own frame.
+Eigen::Matrix2d bone_matrix(double theta, double alpha, double across, const Eigen::Vector2d& direction);
+
 } // namespace retarget2d

@@ -1,0 +1,35 @@
+#pragma once
+#include "retarget2d/transfer/retargeter.h"
+
+#include <opencv2/core.hpp>
+
+#include <functional>
+#include <string>
+
+namespace retarget2d {
+
+struct RunExport {
+  bool obj = true, png = true, mp4 = true, gif = false; // --formats
+  double fps = 24;
+  // Called after each frame is solved and after each is rendered: (stage, done, total).
+  std::function<void(const char* stage, int done, int total)> progress;
+};
+
+// What a whole run measured, as report.json holds it.
+struct RunReport {
+  int frames = 0, flipped = 0; // flipped triangles summed over all frames
+  double solve_ms = 0;         // mean per frame
+  std::string json;            // `retarget2d.report/1`
+};
+
+// Every frame of `retargeter` into OUTDIR (see the interface): report.json, match.json, mesh/base.obj and
+// mesh/frame_NNNN.obj, frames/frame_NNNN.png (the target textured with its own picture on a transparent
+// canvas that holds every frame), animation.mp4 and animation.gif as asked. Everything is written into a
+// temporary folder beside OUTDIR and renamed onto it when whole (an OUTDIR already there is replaced only
+// then). Throws InputError when OUTDIR's folder cannot be written.
+//   texture  BGRA picture the target mesh was cut from (its vertices are pixels of it)
+//   timings  extra figures for the report (name, seconds), e.g. the stages before the retargeter
+RunReport write_run(const Retargeter& retargeter, const cv::Mat& texture, const std::string& outdir,
+                    const RunExport& options = {}, const std::vector<std::pair<std::string, double>>& timings = {});
+
+} // namespace retarget2d

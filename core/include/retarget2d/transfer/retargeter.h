@@ -1,0 +1,106 @@
+#pragma once
+#include "retarget2d/io/sequence_io.h"
+#include "retarget2d/matching/match_skeletons.h"
+#include "retarget2d/motion/motion_joints.h"
+#include "retarget2d/motion/part_motions.h"
+#include "retarget2d/transfer/bone_changes.h"
+#include "retarget2d/transfer/deformation_solver.h"
+#include "retarget2d/transfer/triangle_bones.h"
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace retarget2d {
+
+struct RetargetOptions {
+  MatchOptions match;                // eta, gamma and pairs given by hand
+  std::string matcher = "default";   // or "paper"
+  Beta beta;                         // scale across each bone (method 3.1); default one
+  // The root's motion is the reference trunk's, its translation scaled by this; 0 takes the size ratio of
+  // the two characters (the square root of their area ratio).
+  double root_scale = 0;
+  // Weight of the soft constraints that pin the root (relative to the mesh's area): only translation is
+  // left free by the gradients, so a small weight pins it without fighting them (firm constraints at
+  // every node fold triangles at the joints).
+  double weight = 1e-3;
+};
+
+// One retargeted frame.
+struct RetargetFrame {
+  Eigen::MatrixX2d V;     // #V by 2 target vertex positions
+  Eigen::MatrixX2d nodes; // #nodes by 2 target skeleton nodes, chained from the root
+  int flipped = 0;        // triangles whose orientation turned over
+  double energy = 0;      // the solve's residual, sum area ||D - G||^2 (pixels^2)
+  double solve_ms = 0;    // right-hand side and back-substitution
+};
+
+// The whole transfer (method 3 and 4), built once from a reference sequence and a target and shared by the
+// command line, the viewer and the console. The reference's joints, the match, the triangles' bones and
+// the factorised solver are kept; frame(t) costs only bone changes, a right-hand side and two triangular
+// solves.
+//
+// How a target triangle moves: each target bone follows a chord of the reference skeleton, the two
+// reference nodes matched to the nearest matched nodes at its ends (so a knee the other side lacks does not
+// cut a limb's chord); it takes the chord's turn and length ratio in its own frame, mirrored when the
+// characters face opposite ways. A target triangle follows the bone the reference's near-rigid parts give
+// it: its position relative to its nearest bone, carried onto the reference through the matched skeleton,
+// lands in a reference part, and that part's bone is the chord whose turns agree with the part's own rigid
+// motion (so the thigh and upper arm inside the body outline swing with their legs). The root (the middle
+// of the target's trunk) moves as a rigid fit of the reference's torso part.
+class Retargeter {
+ public:
+  // The reference's joints are found from `reference` (motion_joints) unless given.
+  Retargeter(Sequence reference, Mesh target, Skeleton target_skeleton, const RetargetOptions& options = {},
+             const MotionJoints* joints = nullptr);
+
+  int frames() const { return static_cast<int>(reference_.frames.size()); }
+  // The target in reference frame t (0-based).
+  RetargetFrame frame(int t) const;
+
+  // New matching weights: re-matches and re-assigns triangles; the factor is kept (it depends on the mesh
+  // and the root's vertices only, and those stay unless the match moves the root).
+  void set_weights(double eta, double gamma);
+  // A new cross-bone scale: only the per-frame right-hand side changes.
+  void set_beta(const Beta& beta) { options_.beta = beta; }
+
+  const Sequence& reference() const { return reference_; }
+  const MotionJoints& joints() const { return joints_; }
+  const Mesh& target() const { return target_; }
+  const Skeleton& target_skeleton() const { return target_skeleton_; }
+  const SkeletonMatch& match() const { return match_; }
+  const RetargetOptions& options() const { return options_; }
+  // #F bone index per target face (into target_skeleton().bones).
+  const Eigen::VectorXi& face_bones() const { return face_bone_; }
+  double root_scale() const { return root_scale_; }
+
+ private:
+  void rematch();   // match, chords, orientation, assignment, root
+  void factorise(); // the solver for the current root vertices
+
+  Sequence reference_;
+  MotionJoints joints_;
+  std::vector<std::vector<Rigid2>> part_motion_; // per frame, per reference part
+  Mesh target_;
+  Eigen::MatrixX2d V0_;
+  Eigen::MatrixX3i F_;
+  Skeleton target_skeleton_;
+  RetargetOptions options_;
+
+  SkeletonMatch match_;
+  Eigen::Matrix2d Q_ = Eigen::Matrix2d::Identity(); // reference to target orientation (rotation or mirror)
+  double root_scale_ = 1;
+  // Per target bone, oriented away from the root: parent and child node indices, the chord it follows
+  // (index into chords_, -1: it keeps its parent bone's turn), and its parent bone (-1 at the root).
+  Eigen::MatrixX2i oriented_;
+  std::vector<int> bone_chord_, bone_parent_, bone_order_;
+  Eigen::MatrixX2i chords_; // #chords by 2 reference node indices
+  Eigen::VectorXi face_bone_;
+  int root_node_ = 0, torso_part_ = 0;
+  Eigen::Vector2d root_target_ = Eigen::Vector2d::Zero(), root_reference_ = Eigen::Vector2d::Zero();
+  Eigen::VectorXi root_vertices_;
+  DeformationSolver solver_;
+  Eigen::MatrixX4d inverses_; // target base edge-matrix inverses, for the energy and flips
+};
+
+} // namespace retarget2d

@@ -1,0 +1,157 @@
+#include "retarget2d/io/run_export.h"
+
+#include "retarget2d/error.h"
+#include "retarget2d/io/image_io.h"
+#include "retarget2d/io/match_json.h"
+#include "retarget2d/io/sequence_io.h"
+#include "retarget2d/io/text_file.h"
+#include "retarget2d/io/video_io.h"
+#include "retarget2d/render/render_textured.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+
+namespace retarget2d {
+namespace fs = std::filesystem;
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// A fresh folder beside `outdir`, removed again unless released.
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const fs::path& outdir) {
+    const fs::path parent = outdir.parent_path().empty() ? fs::path(".") : outdir.parent_path();
+    std::error_code ec;
+    if (!fs::is_directory(parent, ec)) throw InputError(outdir.string() + ": its folder does not exist");
+    std::random_device rd;
+    for (int attempt = 0; attempt < 16 && path.empty(); ++attempt) {
+      const fs::path p = parent / ("." + outdir.filename().string() + ".tmp-" + std::to_string(rd() % 1000000));
+      if (fs::create_directory(p, ec)) path = p;
+    }
+    if (path.empty()) throw InputError(outdir.string() + ": cannot be written (" + ec.message() + ")");
+  }
+  ~TempDir() {
+    std::error_code ec;
+    if (!path.empty()) fs::remove_all(path, ec);
+  }
+};
+
+} // namespace
+
+RunReport write_run(const Retargeter& rt, const cv::Mat& texture, const std::string& outdir, const RunExport& options,
+                    const std::vector<std::pair<std::string, double>>& timings) {
+  const fs::path out(outdir);
+  if (fs::exists(out) && !fs::is_directory(out)) throw InputError(outdir + ": exists and is not a folder");
+  TempDir tmp(out.lexically_normal());
+  const int n = rt.frames();
+  const auto progress = [&](const char* stage, int done) {
+    if (options.progress) options.progress(stage, done, n);
+  };
+
+  // Solve every frame first: the canvas must hold them all.
+  auto start = std::chrono::steady_clock::now();
+  std::vector<RetargetFrame> frames;
+  frames.reserve(static_cast<size_t>(n));
+  for (int t = 0; t < n; ++t) {
+    frames.push_back(rt.frame(t));
+    progress("solve", t + 1);
+  }
+  const double solve_s = seconds_since(start);
+
+  RunReport report;
+  report.frames = n;
+  nlohmann::json per_frame = nlohmann::json::array();
+  for (int t = 0; t < n; ++t) {
+    const RetargetFrame& f = frames[static_cast<size_t>(t)];
+    report.flipped += f.flipped;
+    report.solve_ms += f.solve_ms / n;
+    per_frame.push_back({{"frame", t + 1}, {"flipped_triangles", f.flipped}, {"energy", f.energy}, {"solve_ms", f.solve_ms}});
+  }
+
+  start = std::chrono::steady_clock::now();
+  write_match(rt.joints().corrected.skeleton, rt.target_skeleton(), rt.match(), rt.options().match,
+              (tmp.path / "match.json").string());
+  Eigen::MatrixX2d V0;
+  Eigen::MatrixX3i F;
+  mesh_to_matrices(rt.target(), V0, F);
+  if (options.obj) {
+    std::vector<Eigen::MatrixX2d> positions;
+    for (const auto& f : frames) positions.push_back(f.V);
+    fs::create_directory(tmp.path / "mesh");
+    write_sequence((tmp.path / "mesh").string(), rt.target(), positions);
+  }
+  const double obj_s = seconds_since(start);
+
+  start = std::chrono::steady_clock::now();
+  std::vector<cv::Mat> images;
+  if (options.png || options.mp4 || options.gif) {
+    Eigen::Vector2d lo = V0.colwise().minCoeff().transpose(), hi = V0.colwise().maxCoeff().transpose();
+    for (const auto& f : frames) {
+      lo = lo.cwiseMin(f.V.colwise().minCoeff().transpose());
+      hi = hi.cwiseMax(f.V.colwise().maxCoeff().transpose());
+    }
+    const double margin = 0.02 * (hi - lo).maxCoeff();
+    lo.array() -= margin, hi.array() += margin;
+    // Even sides: video encoders want them.
+    const cv::Size canvas(2 * static_cast<int>(std::ceil((hi.x() - lo.x()) / 2)), 2 * static_cast<int>(std::ceil((hi.y() - lo.y()) / 2)));
+    if (options.png) fs::create_directory(tmp.path / "frames");
+    for (int t = 0; t < n; ++t) {
+      const Eigen::MatrixX2d V = frames[static_cast<size_t>(t)].V.rowwise() - lo.transpose();
+      cv::Mat image = render_textured(texture, V0, V, F, canvas);
+      if (options.png) {
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%04d.png", t + 1);
+        write_image(image, (tmp.path / "frames" / name).string());
+      }
+      if (options.mp4 || options.gif) images.push_back(std::move(image));
+      progress("render", t + 1);
+    }
+  }
+  if (options.mp4) write_mp4(images, (tmp.path / "animation.mp4").string(), options.fps);
+  if (options.gif) write_gif(images, (tmp.path / "animation.gif").string(), options.fps);
+  const double render_s = seconds_since(start);
+
+  nlohmann::json times = {{"solve_s", solve_s}, {"obj_s", obj_s}, {"render_s", render_s}};
+  for (const auto& [name, s] : timings) times[name] = s;
+  const Skeleton& rs = rt.joints().corrected.skeleton;
+  const nlohmann::json j = {
+      {"format", "retarget2d.report/1"},
+      {"frames", n},
+      {"mesh", {{"vertices", V0.rows()}, {"faces", F.rows()}}},
+      {"skeletons",
+       {{"reference", {{"nodes", rs.nodes.size()}, {"bones", rs.bones.size()}}},
+        {"target", {{"nodes", rt.target_skeleton().nodes.size()}, {"bones", rt.target_skeleton().bones.size()}}}}},
+      {"match", {{"pairs", rt.match().pairs.size()}, {"confidence", rt.match().confidence}}},
+      {"root_scale", rt.root_scale()},
+      {"flipped_triangles", report.flipped},
+      {"per_frame", per_frame},
+      {"timings", times}};
+  report.json = j.dump(1);
+  write_text(report.json + "\n", (tmp.path / "report.json").string());
+
+  // Swap the finished folder in: an old OUTDIR goes aside first and is removed once the new one is there.
+  std::error_code ec;
+  fs::path old;
+  if (fs::exists(out)) {
+    old = tmp.path.string() + ".old";
+    fs::rename(out, old, ec);
+    if (ec) throw InputError(outdir + ": cannot be replaced (" + ec.message() + ")");
+  }
+  fs::rename(tmp.path, out, ec);
+  if (ec) {
+    if (!old.empty()) fs::rename(old, out);
+    throw InputError(outdir + ": cannot be written (" + ec.message() + ")");
+  }
+  tmp.path.clear();
+  if (!old.empty()) fs::remove_all(old, ec);
+  return report;
+}
+
+} // namespace retarget2d

@@ -1,0 +1,99 @@
+#include "retarget2d/io/video_io.h"
+
+#include "retarget2d/error.h"
+#include "retarget2d/io/atomic_file.h"
+
+#include <gif_lib.h>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <cmath>
+#include <stdexcept>
+
+namespace retarget2d {
+
+cv::Mat over_background(const cv::Mat& bgra, const cv::Scalar& background) {
+  cv::Mat out(bgra.size(), CV_8UC3);
+  for (int y = 0; y < bgra.rows; ++y) {
+    const auto* s = bgra.ptr<cv::Vec4b>(y);
+    auto* d = out.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < bgra.cols; ++x) {
+      const int a = s[x][3];
+      for (int k = 0; k < 3; ++k)
+        d[x][k] = static_cast<uchar>((s[x][k] * a + static_cast<int>(background[k]) * (255 - a) + 127) / 255);
+    }
+  }
+  return out;
+}
+
+void write_mp4(const std::vector<cv::Mat>& frames, const std::string& path, double fps) {
+  if (frames.empty()) throw InputError(path + ": no frame to write");
+  write_atomically(path, [&](const std::string& tmp) {
+    cv::VideoWriter writer(tmp, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, frames[0].size());
+    if (!writer.isOpened()) throw InputError(path + ": the video writer cannot encode MPEG-4 here");
+    for (const cv::Mat& f : frames) writer.write(over_background(f));
+    writer.release();
+  });
+}
+
+void write_gif(const std::vector<cv::Mat>& frames, const std::string& path, double fps) {
+  if (frames.empty()) throw InputError(path + ": no frame to write");
+  write_atomically(path, [&](const std::string& tmp) {
+    int error = 0;
+    GifFileType* gif = EGifOpenFileName(tmp.c_str(), false, &error);
+    if (!gif) throw InputError(path + ": cannot be written (" + GifErrorString(error) + ")");
+    const auto fail = [&](const char* what) {
+      EGifCloseFile(gif, &error);
+      throw std::runtime_error(path + ": " + what);
+    };
+    const int w = frames[0].cols, h = frames[0].rows;
+    EGifSetGifVersion(gif, true);
+    if (EGifPutScreenDesc(gif, w, h, 8, 0, nullptr) == GIF_ERROR) fail("screen descriptor");
+    // Loop forever (the Netscape application extension).
+    unsigned char loop[3] = {1, 0, 0};
+    if (EGifPutExtensionLeader(gif, APPLICATION_EXT_FUNC_CODE) == GIF_ERROR ||
+        EGifPutExtensionBlock(gif, 11, "NETSCAPE2.0") == GIF_ERROR || EGifPutExtensionBlock(gif, 3, loop) == GIF_ERROR ||
+        EGifPutExtensionTrailer(gif) == GIF_ERROR)
+      fail("loop extension");
+    std::vector<GifByteType> r(static_cast<size_t>(w) * static_cast<size_t>(h)), g(r.size()), b(r.size()), index(r.size());
+    for (const cv::Mat& f : frames) {
+      // 255 colours from the frame's opaque pixels, index 255 for transparency.
+      size_t i = 0;
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x, ++i) {
+          const cv::Vec4b p = f.at<cv::Vec4b>(y, x);
+          b[i] = p[0], g[i] = p[1], r[i] = p[2];
+        }
+      int colours = 255;
+      GifColorType palette[256] = {};
+      if (GifQuantizeBuffer(static_cast<unsigned>(w), static_cast<unsigned>(h), &colours, r.data(), g.data(), b.data(),
+                            index.data(), palette) == GIF_ERROR)
+        fail("colour quantisation");
+      i = 0;
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x, ++i)
+          if (f.at<cv::Vec4b>(y, x)[3] < 128) index[i] = 255;
+      ColorMapObject* map = GifMakeMapObject(256, palette);
+      GraphicsControlBlock gcb{};
+      gcb.DisposalMode = DISPOSE_BACKGROUND;
+      gcb.DelayTime = std::max(1, static_cast<int>(std::lround(100.0 / fps)));
+      gcb.TransparentColor = 255;
+      GifByteType ext[4];
+      const size_t n = EGifGCBToExtension(&gcb, ext);
+      const bool ok = EGifPutExtension(gif, GRAPHICS_EXT_FUNC_CODE, static_cast<int>(n), ext) != GIF_ERROR &&
+                      EGifPutImageDesc(gif, 0, 0, w, h, false, map) != GIF_ERROR;
+      GifFreeMapObject(map);
+      if (!ok) fail("frame header");
+      for (int y = 0; y < h; ++y)
+        if (EGifPutLine(gif, index.data() + static_cast<size_t>(y) * static_cast<size_t>(w), w) == GIF_ERROR) fail("pixels");
+    }
+    if (EGifCloseFile(gif, &error) == GIF_ERROR) throw std::runtime_error(path + ": " + GifErrorString(error));
+    // giflib creates its file readable by its owner only; the other exports are not.
+    std::filesystem::permissions(tmp, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write |
+                                          std::filesystem::perms::group_read | std::filesystem::perms::others_read);
+  });
+}
+
+} // namespace retarget2d

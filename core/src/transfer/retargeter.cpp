@@ -1,0 +1,383 @@
+#include "retarget2d/transfer/retargeter.h"
+
+#include "retarget2d/error.h"
+#include "retarget2d/matching/body_plan.h"
+#include "retarget2d/matching/paper_matcher.h"
+#include "retarget2d/matching/skeleton_graph.h"
+#include "retarget2d/mesh/face_locator.h"
+#include "retarget2d/motion/deformation_gradients.h"
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <queue>
+#include <set>
+
+namespace retarget2d {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double wrap(double a) { return std::remainder(a, 2 * kPi); }
+
+Eigen::Matrix2d rotation(double theta) {
+  Eigen::Matrix2d R;
+  R << std::cos(theta), -std::sin(theta), std::sin(theta), std::cos(theta);
+  return R;
+}
+
+Eigen::MatrixX2d node_positions(const Skeleton& s) {
+  Eigen::MatrixX2d P(static_cast<Eigen::Index>(s.nodes.size()), 2);
+  for (size_t i = 0; i < s.nodes.size(); ++i) P.row(static_cast<Eigen::Index>(i)) << s.nodes[i].x, s.nodes[i].y;
+  return P;
+}
+
+double area(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F) {
+  double a = 0;
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    const Eigen::Vector2d u = (V.row(F(f, 1)) - V.row(F(f, 0))).transpose(),
+                          v = (V.row(F(f, 2)) - V.row(F(f, 0))).transpose();
+    a += 0.5 * std::abs(u.x() * v.y() - u.y() * v.x());
+  }
+  return a;
+}
+
+// A polyline with its half-thickness, walked by arc length.
+struct Polyline {
+  std::vector<Eigen::Vector2d> p;
+  std::vector<double> r, s; // radius and arc length at each point
+  double length() const { return s.empty() ? 0 : s.back(); }
+  void add(const Eigen::Vector2d& q, double radius) {
+    if (!p.empty() && (q - p.back()).norm() == 0) return;
+    s.push_back(p.empty() ? 0 : s.back() + (q - p.back()).norm());
+    p.push_back(q), r.push_back(radius);
+  }
+  // Position, unit tangent and radius at arc length t (clamped).
+  void at(double t, Eigen::Vector2d& q, Eigen::Vector2d& tangent, double& radius) const {
+    if (p.size() < 2) {
+      q = p.empty() ? Eigen::Vector2d::Zero() : p[0], tangent = Eigen::Vector2d::UnitX();
+      radius = r.empty() ? 0 : r[0];
+      return;
+    }
+    t = std::clamp(t, 0.0, s.back());
+    const size_t i = std::min<size_t>(static_cast<size_t>(std::upper_bound(s.begin(), s.end(), t) - s.begin()), p.size() - 1);
+    const size_t j = i - 1;
+    const double w = s[i] > s[j] ? (t - s[j]) / (s[i] - s[j]) : 0;
+    q = (1 - w) * p[j] + w * p[i];
+    tangent = (p[i] - p[j]).normalized();
+    radius = (1 - w) * r[j] + w * r[i];
+  }
+};
+
+// The reference skeleton's path between two node indices, as one polyline from `a` to `b`.
+Polyline chord_path(const Skeleton& s, const SkeletonGraph& g, int a, int b) {
+  std::vector<double> dist;
+  std::vector<int> prev;
+  g.paths(a, dist, prev);
+  std::vector<int> nodes{b};
+  while (nodes.back() != a && prev[static_cast<size_t>(nodes.back())] >= 0)
+    nodes.push_back(prev[static_cast<size_t>(nodes.back())]);
+  std::reverse(nodes.begin(), nodes.end());
+  Polyline out;
+  for (size_t k = 0; k + 1 < nodes.size(); ++k) {
+    const int u = nodes[k], v = nodes[k + 1];
+    for (const auto& link : g.next[static_cast<size_t>(u)]) {
+      if (link.to != v) continue;
+      const Skeleton::Bone& bone = s.bones[static_cast<size_t>(link.bone)];
+      const bool forward = g.index.at(bone.from) == u;
+      const Eigen::Index n = bone.path.rows();
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const Eigen::Index j = forward ? i : n - 1 - i;
+        const double r = bone.radius.size() == n ? bone.radius(j) : g.bone_r[static_cast<size_t>(link.bone)];
+        out.add(bone.path.row(j).transpose(), r);
+      }
+      break;
+    }
+  }
+  if (out.p.empty()) out.add(Eigen::Vector2d(s.nodes[static_cast<size_t>(a)].x, s.nodes[static_cast<size_t>(a)].y), 0);
+  return out;
+}
+
+} // namespace
+
+Retargeter::Retargeter(Sequence reference, Mesh target, Skeleton target_skeleton, const RetargetOptions& options,
+                       const MotionJoints* joints)
+    : reference_(std::move(reference)), target_(std::move(target)), target_skeleton_(std::move(target_skeleton)),
+      options_(options) {
+  joints_ = joints ? *joints : motion_joints(reference_);
+  if (joints_.corrected.skeleton.nodes.empty()) throw InputError("the reference has no skeleton");
+  if (target_skeleton_.nodes.empty() || target_skeleton_.bones.empty())
+    throw InputError("the target's skeleton has no bone");
+  Eigen::MatrixX2d RV;
+  Eigen::MatrixX3i RF;
+  mesh_to_matrices(reference_.base, RV, RF);
+  const auto members = part_vertices(RF, joints_.parts, RV.rows());
+  for (const auto& frame : reference_.frames) part_motion_.push_back(part_motions(RV, members, frame));
+  mesh_to_matrices(target_, V0_, F_);
+  inverses_ = edge_matrix_inverses(V0_, F_);
+  const double ra = area(RV, RF), ta = area(V0_, F_);
+  // Characters of wildly different sizes are a units mistake (one in pixels, one in metres), not a pair.
+  if (!(ra > 0) || !(ta > 0) || std::sqrt(std::max(ra, ta) / std::min(ra, ta)) > 20)
+    throw InputError("the reference and the target differ in size by more than 20 times (" +
+                     std::to_string(std::sqrt(ra)) + " against " + std::to_string(std::sqrt(ta)) + " pixels)");
+  root_scale_ = options_.root_scale > 0 ? options_.root_scale : std::sqrt(ta / ra);
+  rematch();
+  factorise();
+}
+
+void Retargeter::set_weights(double eta, double gamma) {
+  options_.match.eta = eta, options_.match.gamma = gamma;
+  const Eigen::VectorXi before = root_vertices_;
+  rematch();
+  if (root_vertices_.size() != before.size() || root_vertices_ != before) factorise();
+}
+
+void Retargeter::factorise() { deformation_precompute(V0_, F_, root_vertices_, options_.weight, solver_); }
+
+void Retargeter::rematch() {
+  const Skeleton& R = joints_.corrected.skeleton;
+  const Skeleton& T = target_skeleton_;
+  match_ = options_.matcher == "paper" ? match_skeletons_paper(R, T, options_.match)
+                                       : match_skeletons(R, T, options_.match);
+  const SkeletonGraph gr(R), gt(T);
+  const Eigen::Index nt = static_cast<Eigen::Index>(T.nodes.size());
+  std::vector<int> ref_of(static_cast<size_t>(nt), -1); // target node index -> matched reference node index
+  for (const auto& p : match_.pairs) ref_of[static_cast<size_t>(gt.index.at(p.target))] = gr.index.at(p.reference);
+  const Eigen::MatrixX2d RB = node_positions(R), TB = node_positions(T);
+
+  // Orientation: the orthogonal part of the least-squares linear map between matched nodes.
+  {
+    Eigen::Vector2d cr = Eigen::Vector2d::Zero(), ct = cr;
+    int n = 0;
+    for (Eigen::Index i = 0; i < nt; ++i)
+      if (ref_of[static_cast<size_t>(i)] >= 0) cr += RB.row(ref_of[static_cast<size_t>(i)]).transpose(), ct += TB.row(i).transpose(), ++n;
+    Q_.setIdentity();
+    if (n >= 3) {
+      cr /= n, ct /= n;
+      Eigen::Matrix2d H = Eigen::Matrix2d::Zero();
+      for (Eigen::Index i = 0; i < nt; ++i)
+        if (ref_of[static_cast<size_t>(i)] >= 0)
+          H += (TB.row(i).transpose() - ct) * (RB.row(ref_of[static_cast<size_t>(i)]).transpose() - cr).transpose();
+      const Eigen::JacobiSVD<Eigen::Matrix2d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      Q_ = svd.matrixU() * svd.matrixV().transpose();
+    }
+  }
+  const double sigma = Q_.determinant() < 0 ? -1.0 : 1.0;
+
+  // The root: the middle of the target's trunk; the torso part: the reference part at the middle of its own.
+  const BodyPlan tp = match_.target_plan.trunk.empty() ? body_plan(T) : match_.target_plan;
+  const BodyPlan rp = match_.reference_plan.trunk.empty() ? body_plan(R) : match_.reference_plan;
+  root_target_ = 0.5 * (tp.hind + tp.front);
+  root_reference_ = 0.5 * (rp.hind + rp.front);
+  root_node_ = 0;
+  for (Eigen::Index i = 0; i < nt; ++i)
+    if ((TB.row(i).transpose() - root_target_).norm() < (TB.row(root_node_).transpose() - root_target_).norm())
+      root_node_ = static_cast<int>(i);
+  Eigen::MatrixX2d RV;
+  Eigen::MatrixX3i RF;
+  mesh_to_matrices(reference_.base, RV, RF);
+  const FaceLocator ref_faces(RV, RF);
+  torso_part_ = joints_.parts(ref_faces.locate(root_reference_).face);
+
+  // Bones oriented away from the root, in breadth-first order.
+  const size_t nb = T.bones.size();
+  oriented_.resize(static_cast<Eigen::Index>(nb), 2);
+  bone_parent_.assign(nb, -1);
+  bone_order_.clear();
+  std::vector<int> in_bone(static_cast<size_t>(nt), -1); // the bone a node was reached by
+  std::vector<bool> seen(static_cast<size_t>(nt), false), done(nb, false);
+  std::queue<int> queue;
+  queue.push(root_node_), seen[static_cast<size_t>(root_node_)] = true;
+  while (!queue.empty()) {
+    const int u = queue.front();
+    queue.pop();
+    for (const auto& link : gt.next[static_cast<size_t>(u)]) {
+      if (done[static_cast<size_t>(link.bone)] || seen[static_cast<size_t>(link.to)]) continue;
+      done[static_cast<size_t>(link.bone)] = true;
+      oriented_.row(link.bone) << u, link.to;
+      bone_parent_[static_cast<size_t>(link.bone)] = in_bone[static_cast<size_t>(u)];
+      in_bone[static_cast<size_t>(link.to)] = link.bone;
+      bone_order_.push_back(link.bone);
+      seen[static_cast<size_t>(link.to)] = true;
+      queue.push(link.to);
+    }
+  }
+  std::vector<int> degree(static_cast<size_t>(nt), 0), only_child(static_cast<size_t>(nt), -1);
+  for (const int b : bone_order_) {
+    ++degree[static_cast<size_t>(oriented_(b, 0))], ++degree[static_cast<size_t>(oriented_(b, 1))];
+    only_child[static_cast<size_t>(oriented_(b, 0))] = b;
+  }
+  const auto length_of = [&](int b) { return bone_length(T.bones[static_cast<size_t>(b)]); };
+
+  // Chords: each bone reaches up and down its chain of unmatched connection nodes to matched nodes.
+  std::map<std::pair<int, int>, int> chord_id;
+  std::vector<std::pair<int, int>> chord_list;
+  bone_chord_.assign(nb, -1);
+  std::vector<double> chain_before(nb, 0), chain_length(nb, 0);
+  for (const int b : bone_order_) {
+    int a = oriented_(b, 0), d = oriented_(b, 1);
+    double before = 0, after = 0;
+    while (ref_of[static_cast<size_t>(a)] < 0 && degree[static_cast<size_t>(a)] == 2 && in_bone[static_cast<size_t>(a)] >= 0) {
+      before += length_of(in_bone[static_cast<size_t>(a)]);
+      a = oriented_(in_bone[static_cast<size_t>(a)], 0);
+    }
+    while (ref_of[static_cast<size_t>(d)] < 0 && degree[static_cast<size_t>(d)] == 2) {
+      after += length_of(only_child[static_cast<size_t>(d)]);
+      d = oriented_(only_child[static_cast<size_t>(d)], 1);
+    }
+    const int ra = ref_of[static_cast<size_t>(a)], rd = ref_of[static_cast<size_t>(d)];
+    if (ra < 0 || rd < 0 || ra == rd) continue;
+    const auto [it, fresh] = chord_id.emplace(std::make_pair(ra, rd), static_cast<int>(chord_list.size()));
+    if (fresh) chord_list.emplace_back(ra, rd);
+    bone_chord_[static_cast<size_t>(b)] = it->second;
+    chain_before[static_cast<size_t>(b)] = before;
+    chain_length[static_cast<size_t>(b)] = before + length_of(b) + after;
+  }
+  chords_.resize(static_cast<Eigen::Index>(chord_list.size()), 2);
+  for (size_t c = 0; c < chord_list.size(); ++c) chords_.row(static_cast<Eigen::Index>(c)) << chord_list[c].first, chord_list[c].second;
+  std::vector<Polyline> paths;
+  for (const auto& [a, d] : chord_list) paths.push_back(chord_path(R, gr, a, d));
+
+  // Each reference part's chord: among the chords whose path crosses it, the one whose turns agree best
+  // with the part's own rigid motion over the frames the mesh follows.
+  const int parts = joints_.parts.size() ? joints_.parts.maxCoeff() + 1 : 0;
+  std::vector<std::set<int>> crossing(static_cast<size_t>(parts));
+  for (size_t c = 0; c < paths.size(); ++c)
+    for (double t = 0; t <= paths[c].length(); t += std::max(paths[c].length() / 64, 1e-9)) {
+      Eigen::Vector2d q, tangent;
+      double r;
+      paths[c].at(t, q, tangent, r);
+      const auto hit = ref_faces.locate(q);
+      if (hit.face >= 0 && hit.distance == 0) crossing[static_cast<size_t>(joints_.parts(hit.face))].insert(static_cast<int>(c));
+      if (paths[c].length() == 0) break;
+    }
+  std::vector<std::vector<BoneChange>> changes;
+  for (const auto& track : joints_.tracks) changes.push_back(bone_changes(RB, track, chords_));
+  std::vector<int> part_chord(static_cast<size_t>(parts), -1);
+  for (int p = 0; p < parts; ++p) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const int c : crossing[static_cast<size_t>(p)]) {
+      double cost = 0;
+      for (size_t t = 0; t < changes.size(); ++t) {
+        if (t < joints_.distance.frame_used.size() && !joints_.distance.frame_used[t]) continue;
+        const Eigen::Matrix2d& Rp = part_motion_[t][static_cast<size_t>(p)].R;
+        const double e = wrap(changes[t][static_cast<size_t>(c)].theta - std::atan2(Rp(1, 0), Rp(0, 0)));
+        cost += e * e;
+      }
+      if (cost < best) best = cost, part_chord[static_cast<size_t>(p)] = c;
+    }
+  }
+
+  // The target triangles: nearest bone inside the shape, then carried onto the reference to take the bone
+  // of the part they land in.
+  const TriangleBones near = triangle_bones(V0_, F_, T);
+  std::vector<std::vector<int>> chord_bones(chord_list.size());
+  for (const int b : bone_order_)
+    if (bone_chord_[static_cast<size_t>(b)] >= 0) chord_bones[static_cast<size_t>(bone_chord_[static_cast<size_t>(b)])].push_back(b);
+  face_bone_ = near.bone;
+  for (Eigen::Index f = 0; f < F_.rows(); ++f) {
+    const int b = near.bone(f);
+    if (b < 0) {
+      face_bone_(f) = bone_order_.front();
+      continue;
+    }
+    const int c = bone_chord_[static_cast<size_t>(b)];
+    if (c < 0) continue;
+    // Arc length from the chain's start (the bone's path runs from its `from` node, which may be its child).
+    const bool forward = gt.index.at(T.bones[static_cast<size_t>(b)].from) == oriented_(b, 0);
+    const double along = forward ? near.along(f) : length_of(b) - near.along(f);
+    const double s = (chain_before[static_cast<size_t>(b)] + along) / std::max(chain_length[static_cast<size_t>(b)], 1e-9);
+    Eigen::Vector2d q, tangent;
+    double r;
+    paths[static_cast<size_t>(c)].at(s * paths[static_cast<size_t>(c)].length(), q, tangent, r);
+    const double across = (forward ? 1.0 : -1.0) * near.across(f) * sigma;
+    const Eigen::Vector2d carried = q + across * r * Eigen::Vector2d(tangent.y(), -tangent.x());
+    const int landed = part_chord[static_cast<size_t>(joints_.parts(ref_faces.locate(carried).face))];
+    if (landed < 0 || landed == c) continue;
+    // The bone of that chord's chain nearest the triangle.
+    const Eigen::Vector2d centroid = (V0_.row(F_(f, 0)) + V0_.row(F_(f, 1)) + V0_.row(F_(f, 2))).transpose() / 3.0;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const int k : chord_bones[static_cast<size_t>(landed)]) {
+      const auto& path = T.bones[static_cast<size_t>(k)].path;
+      for (Eigen::Index i = 0; i < path.rows(); ++i) {
+        const double d = (path.row(i).transpose() - centroid).norm();
+        if (d < nearest) nearest = d, face_bone_(f) = k;
+      }
+    }
+  }
+
+  // The root's vertices: within the trunk's half-thickness of the root (at least three).
+  const double r0 = std::max(T.nodes[static_cast<size_t>(root_node_)].radius, 1e-9);
+  std::vector<std::pair<double, int>> by_distance;
+  for (Eigen::Index v = 0; v < V0_.rows(); ++v) by_distance.emplace_back((V0_.row(v).transpose() - root_target_).norm(), static_cast<int>(v));
+  std::sort(by_distance.begin(), by_distance.end());
+  std::vector<int> pinned;
+  for (const auto& [d, v] : by_distance)
+    if (d <= r0 || pinned.size() < 3) pinned.push_back(v);
+  std::sort(pinned.begin(), pinned.end());
+  root_vertices_ = Eigen::Map<const Eigen::VectorXi>(pinned.data(), static_cast<Eigen::Index>(pinned.size()));
+}
+
+RetargetFrame Retargeter::frame(int t) const {
+  if (t < 0 || t >= frames()) throw std::out_of_range("Retargeter::frame: no frame " + std::to_string(t));
+  const size_t ft = static_cast<size_t>(t);
+  const Skeleton& R = joints_.corrected.skeleton;
+  const Eigen::MatrixX2d RB = node_positions(R), TB = node_positions(target_skeleton_);
+  const std::vector<BoneChange> changes = bone_changes(RB, joints_.tracks[ft], chords_);
+  const double sigma = Q_.determinant() < 0 ? -1.0 : 1.0;
+  const Rigid2& torso = part_motion_[ft][static_cast<size_t>(torso_part_)];
+  const double root_theta = sigma * std::atan2(torso.R(1, 0), torso.R(0, 0));
+  const Eigen::Vector2d root =
+      root_target_ + root_scale_ * Q_ * (torso(root_reference_) - root_reference_);
+
+  RetargetFrame out;
+  // Bone matrices down the tree, and the skeleton chained from the root.
+  std::vector<Eigen::Matrix2d> M(target_skeleton_.bones.size(), Eigen::Matrix2d::Identity());
+  std::vector<double> theta(target_skeleton_.bones.size(), root_theta);
+  out.nodes = TB;
+  out.nodes.row(root_node_) = (root + rotation(root_theta) * (TB.row(root_node_).transpose() - root_target_)).transpose();
+  for (const int b : bone_order_) {
+    const int c = bone_chord_[static_cast<size_t>(b)], parent = bone_parent_[static_cast<size_t>(b)];
+    double alpha = 1;
+    if (c >= 0) {
+      theta[static_cast<size_t>(b)] = sigma * changes[static_cast<size_t>(c)].theta;
+      alpha = changes[static_cast<size_t>(c)].alpha;
+    } else if (parent >= 0) {
+      theta[static_cast<size_t>(b)] = theta[static_cast<size_t>(parent)];
+    }
+    const int u = oriented_(b, 0), v = oriented_(b, 1);
+    const Eigen::Vector2d d = (TB.row(v) - TB.row(u)).transpose();
+    M[static_cast<size_t>(b)] = bone_matrix(theta[static_cast<size_t>(b)], alpha, across_scale(options_.beta, alpha), d);
+    out.nodes.row(v) = out.nodes.row(u) + (M[static_cast<size_t>(b)] * d).transpose();
+  }
+  Eigen::MatrixX4d G(F_.rows(), 4);
+  for (Eigen::Index f = 0; f < F_.rows(); ++f) {
+    const Eigen::Matrix2d& m = M[static_cast<size_t>(face_bone_(f))];
+    G.row(f) << m(0, 0), m(0, 1), m(1, 0), m(1, 1);
+  }
+  Eigen::MatrixX2d P(root_vertices_.size(), 2);
+  const Eigen::Matrix2d Rr = rotation(root_theta);
+  for (Eigen::Index k = 0; k < root_vertices_.size(); ++k)
+    P.row(k) = (root + Rr * (V0_.row(root_vertices_(k)).transpose() - root_target_)).transpose();
+
+  const auto start = std::chrono::steady_clock::now();
+  out.V = deformation_solve(solver_, G, P);
+  out.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+  const Eigen::MatrixX4d D = deformation_gradients(inverses_, F_, out.V);
+  for (Eigen::Index f = 0; f < F_.rows(); ++f) {
+    const Eigen::Vector2d a = (V0_.row(F_(f, 1)) - V0_.row(F_(f, 0))).transpose(), b = (V0_.row(F_(f, 2)) - V0_.row(F_(f, 0))).transpose();
+    const double area0 = 0.5 * (a.x() * b.y() - a.y() * b.x());
+    out.energy += std::abs(area0) * (D.row(f) - G.row(f)).squaredNorm();
+    const double det = D(f, 0) * D(f, 3) - D(f, 1) * D(f, 2);
+    if (!(det > 0)) ++out.flipped;
+  }
+  return out;
+}
+
+} // namespace retarget2d

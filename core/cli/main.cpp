@@ -102,25 +102,36 @@ int main(int argc, char** argv) {
   match_cmd->add_flag("--json", match.json, "print a one-object summary on stdout");
 
   cli::RunArgs run;
-  CLI::App* run_cmd = app.add_subcommand("run", "the whole pipeline: the reference's motion onto the target, every frame, with exports");
-  run_cmd->add_option("--reference", run.reference, "reference SEQUENCE folder (OBJ frames, base.obj the base pose)")->required();
+  CLI::App* run_cmd = app.add_subcommand(
+      "run", "the whole pipeline: the reference's motion onto the target, every frame, with exports");
+  run_cmd->add_option("--reference", run.reference, "reference SEQUENCE folder (OBJ frames, base.obj the base pose)")
+      ->required();
   run_cmd->add_option("--target", run.target, "target character image")->required();
-  run_cmd->add_option("-o,--output", run.output, "folder to write (replaced only when the run is complete)")->required();
+  run_cmd->add_option("-o,--output", run.output, "folder to write (replaced only when the run is complete)")
+      ->required();
   run_cmd->add_option("--triangles", run.triangles, "triangles of the target mesh")
       ->default_val(run.triangles)
       ->check(CLI::Range(kMinTriangles, kMaxTriangles));
-  run_cmd->add_option("--beta", run.beta, "scale across each bone: one, alpha or a positive number")->default_val(run.beta);
+  run_cmd->add_option("--beta", run.beta, "scale across each bone: one, alpha or a positive number")
+      ->default_val(run.beta);
   run_cmd->add_option("--root-scale", run.root_scale, "the root's translation scale (0: the characters' size ratio)")
       ->default_val(run.root_scale)
       ->check(CLI::Range(0.0, 100.0));
   run_cmd->add_option("--transfer", run.transfer, "rotations (the paper's bone rotation copy)")
       ->default_val(run.transfer)
       ->check(CLI::IsMember({"rotations", "feet"}));
-  run_cmd->add_option("--matcher", run.matcher, "default, or paper")->default_val(run.matcher)->check(CLI::IsMember({"default", "paper"}));
-  run_cmd->add_option("--eta", run.eta, "weight of step 1 (bone angles)")->default_val(run.eta)->check(CLI::Range(0.0, 1.0));
-  run_cmd->add_option("--gamma", run.gamma, "weight of step 2 (bone lengths)")->default_val(run.gamma)->check(CLI::Range(0.0, 1.0));
+  run_cmd->add_option("--matcher", run.matcher, "default, or paper")
+      ->default_val(run.matcher)
+      ->check(CLI::IsMember({"default", "paper"}));
+  run_cmd->add_option("--eta", run.eta, "weight of step 1 (bone angles)")
+      ->default_val(run.eta)
+      ->check(CLI::Range(0.0, 1.0));
+  run_cmd->add_option("--gamma", run.gamma, "weight of step 2 (bone lengths)")
+      ->default_val(run.gamma)
+      ->check(CLI::Range(0.0, 1.0));
   run_cmd->add_option("--pairs", run.pairs, "correspondences given by hand (retarget2d.pairs/1 JSON)");
-  run_cmd->add_option("--formats", run.formats, "comma-separated exports: obj, png, mp4, gif")->default_val(run.formats);
+  run_cmd->add_option("--formats", run.formats, "comma-separated exports: obj, png, mp4, gif")
+      ->default_val(run.formats);
   run_cmd->add_flag("--json", run.json, "print a one-object summary on stdout");
 
   try {

@@ -34,11 +34,16 @@ RunExport parse_formats(const std::string& list) {
   std::stringstream in(list);
   std::string f;
   while (std::getline(in, f, ',')) {
-    if (f == "obj") e.obj = true;
-    else if (f == "png") e.png = true;
-    else if (f == "mp4") e.mp4 = true;
-    else if (f == "gif") e.gif = true;
-    else throw InputError("--formats " + list + ": unknown format '" + f + "' (obj, png, mp4, gif)");
+    if (f == "obj")
+      e.obj = true;
+    else if (f == "png")
+      e.png = true;
+    else if (f == "mp4")
+      e.mp4 = true;
+    else if (f == "gif")
+      e.gif = true;
+    else
+      throw InputError("--formats " + list + ": unknown format '" + f + "' (obj, png, mp4, gif)");
   }
   return e;
 }
@@ -106,9 +111,13 @@ int run_command(const RunArgs& args) {
   const RunReport report = write_run(*rt, image.bgra, args.output, exports,
                                      {{"target_s", target_s}, {"joints_s", joints_s}, {"prepare_s", prepare_s}});
   if (args.json)
-    std::cout << nlohmann::json{{"reference", args.reference}, {"target", args.target}, {"output", args.output},
-                                {"frames", report.frames},     {"flipped_triangles", report.flipped},
-                                {"solve_ms", report.solve_ms}, {"seconds", since(start)}}
+    std::cout << nlohmann::json{{"reference", args.reference},
+                                {"target", args.target},
+                                {"output", args.output},
+                                {"frames", report.frames},
+                                {"flipped_triangles", report.flipped},
+                                {"solve_ms", report.solve_ms},
+                                {"seconds", since(start)}}
                      .dump()
               << "\n";
   else

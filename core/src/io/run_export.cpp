@@ -72,7 +72,8 @@ RunReport write_run(const Retargeter& rt, const cv::Mat& texture, const std::str
     const RetargetFrame& f = frames[static_cast<size_t>(t)];
     report.flipped += f.flipped;
     report.solve_ms += f.solve_ms / n;
-    per_frame.push_back({{"frame", t + 1}, {"flipped_triangles", f.flipped}, {"energy", f.energy}, {"solve_ms", f.solve_ms}});
+    per_frame.push_back(
+        {{"frame", t + 1}, {"flipped_triangles", f.flipped}, {"energy", f.energy}, {"solve_ms", f.solve_ms}});
   }
 
   start = std::chrono::steady_clock::now();
@@ -100,7 +101,8 @@ RunReport write_run(const Retargeter& rt, const cv::Mat& texture, const std::str
     const double margin = 0.02 * (hi - lo).maxCoeff();
     lo.array() -= margin, hi.array() += margin;
     // Even sides: video encoders want them.
-    const cv::Size canvas(2 * static_cast<int>(std::ceil((hi.x() - lo.x()) / 2)), 2 * static_cast<int>(std::ceil((hi.y() - lo.y()) / 2)));
+    const cv::Size canvas(2 * static_cast<int>(std::ceil((hi.x() - lo.x()) / 2)),
+                          2 * static_cast<int>(std::ceil((hi.y() - lo.y()) / 2)));
     if (options.png) fs::create_directory(tmp.path / "frames");
     for (int t = 0; t < n; ++t) {
       const Eigen::MatrixX2d V = frames[static_cast<size_t>(t)].V.rowwise() - lo.transpose();

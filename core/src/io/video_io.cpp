@@ -8,8 +8,8 @@
 #include <opencv2/videoio.hpp>
 
 #include <algorithm>
-#include <filesystem>
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 namespace retarget2d {
@@ -54,10 +54,11 @@ void write_gif(const std::vector<cv::Mat>& frames, const std::string& path, doub
     // Loop forever (the Netscape application extension).
     unsigned char loop[3] = {1, 0, 0};
     if (EGifPutExtensionLeader(gif, APPLICATION_EXT_FUNC_CODE) == GIF_ERROR ||
-        EGifPutExtensionBlock(gif, 11, "NETSCAPE2.0") == GIF_ERROR || EGifPutExtensionBlock(gif, 3, loop) == GIF_ERROR ||
-        EGifPutExtensionTrailer(gif) == GIF_ERROR)
+        EGifPutExtensionBlock(gif, 11, "NETSCAPE2.0") == GIF_ERROR ||
+        EGifPutExtensionBlock(gif, 3, loop) == GIF_ERROR || EGifPutExtensionTrailer(gif) == GIF_ERROR)
       fail("loop extension");
-    std::vector<GifByteType> r(static_cast<size_t>(w) * static_cast<size_t>(h)), g(r.size()), b(r.size()), index(r.size());
+    std::vector<GifByteType> r(static_cast<size_t>(w) * static_cast<size_t>(h)), g(r.size()), b(r.size()),
+        index(r.size());
     for (const cv::Mat& f : frames) {
       // 255 colours from the frame's opaque pixels, index 255 for transparency.
       size_t i = 0;
@@ -87,7 +88,8 @@ void write_gif(const std::vector<cv::Mat>& frames, const std::string& path, doub
       GifFreeMapObject(map);
       if (!ok) fail("frame header");
       for (int y = 0; y < h; ++y)
-        if (EGifPutLine(gif, index.data() + static_cast<size_t>(y) * static_cast<size_t>(w), w) == GIF_ERROR) fail("pixels");
+        if (EGifPutLine(gif, index.data() + static_cast<size_t>(y) * static_cast<size_t>(w), w) == GIF_ERROR)
+          fail("pixels");
     }
     if (EGifCloseFile(gif, &error) == GIF_ERROR) throw std::runtime_error(path + ": " + GifErrorString(error));
     // giflib creates its file readable by its owner only; the other exports are not.

@@ -32,7 +32,8 @@ FaceLocator::FaceLocator(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F) :
     const int y0 = static_cast<int>((a.y() - lo.y()) / cell_), y1 = static_cast<int>((b.y() - lo.y()) / cell_);
     for (int y = y0; y <= std::min(y1, ny_ - 1); ++y)
       for (int x = x0; x <= std::min(x1, nx_ - 1); ++x)
-        cells_[static_cast<size_t>(y) * static_cast<size_t>(nx_) + static_cast<size_t>(x)].push_back(static_cast<int>(f));
+        cells_[static_cast<size_t>(y) * static_cast<size_t>(nx_) + static_cast<size_t>(x)].push_back(
+            static_cast<int>(f));
   }
 }
 

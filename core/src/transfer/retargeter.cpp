@@ -4,8 +4,10 @@
 #include "retarget2d/matching/body_plan.h"
 #include "retarget2d/matching/paper_matcher.h"
 #include "retarget2d/matching/skeleton_graph.h"
+#include "retarget2d/mesh/cotan_laplacian.h"
 #include "retarget2d/mesh/face_locator.h"
 #include "retarget2d/motion/deformation_gradients.h"
+#include "retarget2d/motion/motion_distance.h"
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
@@ -23,7 +25,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double wrap(double a) { return std::remainder(a, 2 * kPi); }
+double wrap(double a) {
+  return std::remainder(a, 2 * kPi);
+}
 
 Eigen::Matrix2d rotation(double theta) {
   Eigen::Matrix2d R;
@@ -65,7 +69,8 @@ struct Polyline {
       return;
     }
     t = std::clamp(t, 0.0, s.back());
-    const size_t i = std::min<size_t>(static_cast<size_t>(std::upper_bound(s.begin(), s.end(), t) - s.begin()), p.size() - 1);
+    const size_t i =
+        std::min<size_t>(static_cast<size_t>(std::upper_bound(s.begin(), s.end(), t) - s.begin()), p.size() - 1);
     const size_t j = i - 1;
     const double w = s[i] > s[j] ? (t - s[j]) / (s[i] - s[j]) : 0;
     q = (1 - w) * p[j] + w * p[i];
@@ -137,13 +142,15 @@ void Retargeter::set_weights(double eta, double gamma) {
   if (root_vertices_.size() != before.size() || root_vertices_ != before) factorise();
 }
 
-void Retargeter::factorise() { deformation_precompute(V0_, F_, root_vertices_, options_.weight, solver_); }
+void Retargeter::factorise() {
+  deformation_precompute(V0_, F_, root_vertices_, options_.weight, solver_);
+}
 
 void Retargeter::rematch() {
   const Skeleton& R = joints_.corrected.skeleton;
   const Skeleton& T = target_skeleton_;
-  match_ = options_.matcher == "paper" ? match_skeletons_paper(R, T, options_.match)
-                                       : match_skeletons(R, T, options_.match);
+  match_ =
+      options_.matcher == "paper" ? match_skeletons_paper(R, T, options_.match) : match_skeletons(R, T, options_.match);
   const SkeletonGraph gr(R), gt(T);
   const Eigen::Index nt = static_cast<Eigen::Index>(T.nodes.size());
   std::vector<int> ref_of(static_cast<size_t>(nt), -1); // target node index -> matched reference node index
@@ -155,7 +162,8 @@ void Retargeter::rematch() {
     Eigen::Vector2d cr = Eigen::Vector2d::Zero(), ct = cr;
     int n = 0;
     for (Eigen::Index i = 0; i < nt; ++i)
-      if (ref_of[static_cast<size_t>(i)] >= 0) cr += RB.row(ref_of[static_cast<size_t>(i)]).transpose(), ct += TB.row(i).transpose(), ++n;
+      if (ref_of[static_cast<size_t>(i)] >= 0)
+        cr += RB.row(ref_of[static_cast<size_t>(i)]).transpose(), ct += TB.row(i).transpose(), ++n;
     Q_.setIdentity();
     if (n >= 3) {
       cr /= n, ct /= n;
@@ -222,7 +230,8 @@ void Retargeter::rematch() {
   for (const int b : bone_order_) {
     int a = oriented_(b, 0), d = oriented_(b, 1);
     double before = 0, after = 0;
-    while (ref_of[static_cast<size_t>(a)] < 0 && degree[static_cast<size_t>(a)] == 2 && in_bone[static_cast<size_t>(a)] >= 0) {
+    while (ref_of[static_cast<size_t>(a)] < 0 && degree[static_cast<size_t>(a)] == 2 &&
+           in_bone[static_cast<size_t>(a)] >= 0) {
       before += length_of(in_bone[static_cast<size_t>(a)]);
       a = oriented_(in_bone[static_cast<size_t>(a)], 0);
     }
@@ -239,7 +248,8 @@ void Retargeter::rematch() {
     chain_length[static_cast<size_t>(b)] = before + length_of(b) + after;
   }
   chords_.resize(static_cast<Eigen::Index>(chord_list.size()), 2);
-  for (size_t c = 0; c < chord_list.size(); ++c) chords_.row(static_cast<Eigen::Index>(c)) << chord_list[c].first, chord_list[c].second;
+  for (size_t c = 0; c < chord_list.size(); ++c)
+    chords_.row(static_cast<Eigen::Index>(c)) << chord_list[c].first, chord_list[c].second;
   std::vector<Polyline> paths;
   for (const auto& [a, d] : chord_list) paths.push_back(chord_path(R, gr, a, d));
 
@@ -253,7 +263,8 @@ void Retargeter::rematch() {
       double r;
       paths[c].at(t, q, tangent, r);
       const auto hit = ref_faces.locate(q);
-      if (hit.face >= 0 && hit.distance == 0) crossing[static_cast<size_t>(joints_.parts(hit.face))].insert(static_cast<int>(c));
+      if (hit.face >= 0 && hit.distance == 0)
+        crossing[static_cast<size_t>(joints_.parts(hit.face))].insert(static_cast<int>(c));
       if (paths[c].length() == 0) break;
     }
   std::vector<std::vector<BoneChange>> changes;
@@ -278,7 +289,17 @@ void Retargeter::rematch() {
   const TriangleBones near = triangle_bones(V0_, F_, T);
   std::vector<std::vector<int>> chord_bones(chord_list.size());
   for (const int b : bone_order_)
-    if (bone_chord_[static_cast<size_t>(b)] >= 0) chord_bones[static_cast<size_t>(bone_chord_[static_cast<size_t>(b)])].push_back(b);
+    if (bone_chord_[static_cast<size_t>(b)] >= 0)
+      chord_bones[static_cast<size_t>(bone_chord_[static_cast<size_t>(b)])].push_back(b);
+  // Chains hang from chains: a carried triangle may move to its bone's parent or child chain (a thigh region
+  // inside the body, a trunk region reaching down a leg's top), never to a sibling (where a reference's near
+  // and far legs overlap, their parts interleave).
+  std::vector<int> chord_parent(chord_list.size(), -1);
+  for (size_t c = 0; c < chord_list.size(); ++c) {
+    int p = bone_parent_[static_cast<size_t>(chord_bones[c].front())];
+    while (p >= 0 && bone_chord_[static_cast<size_t>(p)] < 0) p = bone_parent_[static_cast<size_t>(p)];
+    chord_parent[c] = p >= 0 ? bone_chord_[static_cast<size_t>(p)] : -1;
+  }
   face_bone_ = near.bone;
   for (Eigen::Index f = 0; f < F_.rows(); ++f) {
     const int b = near.bone(f);
@@ -291,14 +312,17 @@ void Retargeter::rematch() {
     // Arc length from the chain's start (the bone's path runs from its `from` node, which may be its child).
     const bool forward = gt.index.at(T.bones[static_cast<size_t>(b)].from) == oriented_(b, 0);
     const double along = forward ? near.along(f) : length_of(b) - near.along(f);
-    const double s = (chain_before[static_cast<size_t>(b)] + along) / std::max(chain_length[static_cast<size_t>(b)], 1e-9);
+    const double s =
+        (chain_before[static_cast<size_t>(b)] + along) / std::max(chain_length[static_cast<size_t>(b)], 1e-9);
     Eigen::Vector2d q, tangent;
     double r;
     paths[static_cast<size_t>(c)].at(s * paths[static_cast<size_t>(c)].length(), q, tangent, r);
     const double across = (forward ? 1.0 : -1.0) * near.across(f) * sigma;
     const Eigen::Vector2d carried = q + across * r * Eigen::Vector2d(tangent.y(), -tangent.x());
     const int landed = part_chord[static_cast<size_t>(joints_.parts(ref_faces.locate(carried).face))];
-    if (landed < 0 || landed == c) continue;
+    if (landed < 0 || landed == c ||
+        (chord_parent[static_cast<size_t>(landed)] != c && chord_parent[static_cast<size_t>(c)] != landed))
+      continue;
     // The bone of that chord's chain nearest the triangle.
     const Eigen::Vector2d centroid = (V0_.row(F_(f, 0)) + V0_.row(F_(f, 1)) + V0_.row(F_(f, 2))).transpose() / 3.0;
     double nearest = std::numeric_limits<double>::infinity();
@@ -311,16 +335,44 @@ void Retargeter::rematch() {
     }
   }
 
+  smooth_face_bones();
+
   // The root's vertices: within the trunk's half-thickness of the root (at least three).
   const double r0 = std::max(T.nodes[static_cast<size_t>(root_node_)].radius, 1e-9);
   std::vector<std::pair<double, int>> by_distance;
-  for (Eigen::Index v = 0; v < V0_.rows(); ++v) by_distance.emplace_back((V0_.row(v).transpose() - root_target_).norm(), static_cast<int>(v));
+  for (Eigen::Index v = 0; v < V0_.rows(); ++v)
+    by_distance.emplace_back((V0_.row(v).transpose() - root_target_).norm(), static_cast<int>(v));
   std::sort(by_distance.begin(), by_distance.end());
   std::vector<int> pinned;
   for (const auto& [d, v] : by_distance)
     if (d <= r0 || pinned.size() < 3) pinned.push_back(v);
   std::sort(pinned.begin(), pinned.end());
   root_vertices_ = Eigen::Map<const Eigen::VectorXi>(pinned.data(), static_cast<Eigen::Index>(pinned.size()));
+}
+
+void Retargeter::smooth_face_bones() {
+  // Majority over each face and its edge neighbours, area-weighted, until nothing changes: removes the
+  // specks a carried assignment leaves where parts meet, so neighbouring triangles do not pull apart.
+  const FaceEdges edges = face_edges(target_);
+  std::vector<std::vector<int>> next(static_cast<size_t>(F_.rows()));
+  for (Eigen::Index e = 0; e < edges.faces.rows(); ++e) {
+    next[static_cast<size_t>(edges.faces(e, 0))].push_back(edges.faces(e, 1));
+    next[static_cast<size_t>(edges.faces(e, 1))].push_back(edges.faces(e, 0));
+  }
+  const Eigen::VectorXd area = signed_areas(V0_, F_).cwiseAbs();
+  for (int pass = 0; pass < 16; ++pass) {
+    Eigen::VectorXi out = face_bone_;
+    for (Eigen::Index f = 0; f < F_.rows(); ++f) {
+      std::map<int, double> votes;
+      votes[face_bone_(f)] += area(f);
+      for (const int g : next[static_cast<size_t>(f)]) votes[face_bone_(g)] += area(g);
+      double best = votes[face_bone_(f)];
+      for (const auto& [bone, w] : votes)
+        if (w > best) best = w, out(f) = bone;
+    }
+    if (out == face_bone_) break;
+    face_bone_ = out;
+  }
 }
 
 RetargetFrame Retargeter::frame(int t) const {
@@ -332,15 +384,15 @@ RetargetFrame Retargeter::frame(int t) const {
   const double sigma = Q_.determinant() < 0 ? -1.0 : 1.0;
   const Rigid2& torso = part_motion_[ft][static_cast<size_t>(torso_part_)];
   const double root_theta = sigma * std::atan2(torso.R(1, 0), torso.R(0, 0));
-  const Eigen::Vector2d root =
-      root_target_ + root_scale_ * Q_ * (torso(root_reference_) - root_reference_);
+  const Eigen::Vector2d root = root_target_ + root_scale_ * Q_ * (torso(root_reference_) - root_reference_);
 
   RetargetFrame out;
   // Bone matrices down the tree, and the skeleton chained from the root.
   std::vector<Eigen::Matrix2d> M(target_skeleton_.bones.size(), Eigen::Matrix2d::Identity());
   std::vector<double> theta(target_skeleton_.bones.size(), root_theta);
   out.nodes = TB;
-  out.nodes.row(root_node_) = (root + rotation(root_theta) * (TB.row(root_node_).transpose() - root_target_)).transpose();
+  out.nodes.row(root_node_) =
+      (root + rotation(root_theta) * (TB.row(root_node_).transpose() - root_target_)).transpose();
   for (const int b : bone_order_) {
     const int c = bone_chord_[static_cast<size_t>(b)], parent = bone_parent_[static_cast<size_t>(b)];
     double alpha = 1;
@@ -352,7 +404,8 @@ RetargetFrame Retargeter::frame(int t) const {
     }
     const int u = oriented_(b, 0), v = oriented_(b, 1);
     const Eigen::Vector2d d = (TB.row(v) - TB.row(u)).transpose();
-    M[static_cast<size_t>(b)] = bone_matrix(theta[static_cast<size_t>(b)], alpha, across_scale(options_.beta, alpha), d);
+    M[static_cast<size_t>(b)] =
+        bone_matrix(theta[static_cast<size_t>(b)], alpha, across_scale(options_.beta, alpha), d);
     out.nodes.row(v) = out.nodes.row(u) + (M[static_cast<size_t>(b)] * d).transpose();
   }
   Eigen::MatrixX4d G(F_.rows(), 4);
@@ -371,7 +424,8 @@ RetargetFrame Retargeter::frame(int t) const {
 
   const Eigen::MatrixX4d D = deformation_gradients(inverses_, F_, out.V);
   for (Eigen::Index f = 0; f < F_.rows(); ++f) {
-    const Eigen::Vector2d a = (V0_.row(F_(f, 1)) - V0_.row(F_(f, 0))).transpose(), b = (V0_.row(F_(f, 2)) - V0_.row(F_(f, 0))).transpose();
+    const Eigen::Vector2d a = (V0_.row(F_(f, 1)) - V0_.row(F_(f, 0))).transpose(),
+                          b = (V0_.row(F_(f, 2)) - V0_.row(F_(f, 0))).transpose();
     const double area0 = 0.5 * (a.x() * b.y() - a.y() * b.x());
     out.energy += std::abs(area0) * (D.row(f) - G.row(f)).squaredNorm();
     const double det = D(f, 0) * D(f, 3) - D(f, 1) * D(f, 2);

@@ -7,7 +7,7 @@ namespace retarget2d {
 // Which triangle of a 2D mesh holds a point, through a uniform grid over the triangles' bounding boxes
 // (cells about the mean edge long, so a lookup tests a handful of triangles).
 class FaceLocator {
- public:
+public:
   //   V  #V by 2 positions;  F  #F by 3 triangles
   FaceLocator(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F);
 
@@ -20,7 +20,7 @@ class FaceLocator {
   // The triangle holding p; outside the mesh, the nearest one (searched ring by ring outwards).
   Hit locate(const Eigen::Vector2d& p) const;
 
- private:
+private:
   const Eigen::MatrixX2d V_;
   const Eigen::MatrixX3i F_;
   Eigen::Vector2d origin_;

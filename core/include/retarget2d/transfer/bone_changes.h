@@ -24,7 +24,6 @@ struct BoneChange {
 std::vector<BoneChange> bone_changes(const Eigen::MatrixX2d& base, const Eigen::MatrixX2d& frame,
                                      const Eigen::MatrixX2i& bones, const Beta& beta = {});
 
-
 // The scale across a bone that `beta` asks for, given the bone's length ratio alpha.
 double across_scale(const Beta& beta, double alpha);
 

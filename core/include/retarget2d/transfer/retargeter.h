@@ -14,9 +14,9 @@
 namespace retarget2d {
 
 struct RetargetOptions {
-  MatchOptions match;                // eta, gamma and pairs given by hand
-  std::string matcher = "default";   // or "paper"
-  Beta beta;                         // scale across each bone (method 3.1); default one
+  MatchOptions match;              // eta, gamma and pairs given by hand
+  std::string matcher = "default"; // or "paper"
+  Beta beta;                       // scale across each bone (method 3.1); default one
   // The root's motion is the reference trunk's, its translation scaled by this; 0 takes the size ratio of
   // the two characters (the square root of their area ratio).
   double root_scale = 0;
@@ -49,7 +49,7 @@ struct RetargetFrame {
 // motion (so the thigh and upper arm inside the body outline swing with their legs). The root (the middle
 // of the target's trunk) moves as a rigid fit of the reference's torso part.
 class Retargeter {
- public:
+public:
   // The reference's joints are found from `reference` (motion_joints) unless given.
   Retargeter(Sequence reference, Mesh target, Skeleton target_skeleton, const RetargetOptions& options = {},
              const MotionJoints* joints = nullptr);
@@ -74,9 +74,10 @@ class Retargeter {
   const Eigen::VectorXi& face_bones() const { return face_bone_; }
   double root_scale() const { return root_scale_; }
 
- private:
+private:
   void rematch();   // match, chords, orientation, assignment, root
   void factorise(); // the solver for the current root vertices
+  void smooth_face_bones();
 
   Sequence reference_;
   MotionJoints joints_;

@@ -1,0 +1,123 @@
+// The transfer table (README): the paper's six pairs on the project's characters, in a gallop and a walk,
+// each retargeted target scored against the target's own ground-truth motion (the generator posing it with
+// the reference's joint angles): flipped triangles, mean vertex error (fraction of the height), silhouette
+// IoU against the truth and, for scale, the IoU of the target standing still; matched feet's phase
+// (correlation of their horizontal motion with the reference's) and swing (range ratio). Then
+// self-transfer (each reference onto its own drawing) and, with ../shared/data, the real gallop onto the
+// cartoon deer and the camel (no truth there: flips, phase and swing only). RETARGET2D_ARTIFACTS=DIR writes
+// a contact sheet per row.
+//   transfer_table [DATA]
+#include "retarget2d/image/read_image.h"
+#include "retarget2d/io/image_io.h"
+#include "retarget2d/mesh/mesh_from_image.h"
+#include "retarget2d/render/contact_sheet.h"
+#include "retarget2d/render/render_textured.h"
+#include "retarget2d/skeleton/skeleton_from_mask.h"
+#include "retarget2d/synth/animals.h"
+#include "support/test_support.h"
+#include "support/transfer_eval.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+using namespace retarget2d;
+
+namespace {
+
+struct Target {
+  Image image;
+  ImageMesh mesh;
+  Skeleton skeleton;
+};
+
+Target target_of(const Image& image, const std::string& name) {
+  Target t{image, {}, {}};
+  MeshOptions o;
+  o.triangles = 2000;
+  t.mesh = mesh_from_image(image, name, o);
+  t.skeleton = skeleton_from_mask(t.mesh.foreground.mask);
+  return t;
+}
+
+// Reference frames (grey) over target frames (textured), every third frame.
+void sheet(const Retargeter& rt, const cv::Mat& texture, const std::string& path) {
+  Eigen::MatrixX2d V0, RV;
+  Eigen::MatrixX3i F, RF;
+  mesh_to_matrices(rt.target(), V0, F);
+  mesh_to_matrices(rt.reference().base, RV, RF);
+  std::vector<cv::Mat> top, bottom;
+  for (int t = 0; t < rt.frames(); t += std::max(1, rt.frames() / 8)) {
+    const Eigen::MatrixX2d& R = rt.reference().frames[static_cast<size_t>(t)];
+    cv::Mat ref(static_cast<int>(R.col(1).maxCoeff()) + 10, static_cast<int>(R.col(0).maxCoeff()) + 10, CV_8UC4,
+                cv::Scalar(0, 0, 0, 0));
+    for (Eigen::Index f = 0; f < RF.rows(); ++f) {
+      cv::Point p[3];
+      for (int k = 0; k < 3; ++k) p[k] = cv::Point(static_cast<int>(R(RF(f, k), 0)), static_cast<int>(R(RF(f, k), 1)));
+      cv::fillConvexPoly(ref, p, 3, cv::Scalar(110, 110, 110, 255), cv::LINE_AA);
+    }
+    top.push_back(ref);
+    const Eigen::MatrixX2d V = rt.frame(t).V;
+    bottom.push_back(render_textured(texture, V0, V, F,
+                                     cv::Size(static_cast<int>(V.col(0).maxCoeff()) + 10, static_cast<int>(V.col(1).maxCoeff()) + 10)));
+  }
+  std::vector<cv::Mat> all = top;
+  all.insert(all.end(), bottom.begin(), bottom.end());
+  write_image(contact_sheet(all, {}, static_cast<int>(top.size()), 220), path);
+}
+
+void row(const char* name, const Retargeter& rt, const Sequence* truth, const cv::Mat& texture) {
+  const auto start = std::chrono::steady_clock::now();
+  const test::TransferScore s = test::score_transfer(rt, truth);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / s.frames;
+  if (truth)
+    std::printf("%-28s %6d %7d %8.2f%% %7.3f %7.3f %7.2f %7.2f %5d %8.1f\n", name, s.frames, s.flipped, 100 * s.error,
+                s.iou, s.static_iou, s.feet_phase, s.feet_swing, s.feet, ms);
+  else
+    std::printf("%-28s %6d %7d %9s %7s %7s %7.2f %7.2f %5d %8.1f\n", name, s.frames, s.flipped, "-", "-", "-",
+                s.feet_phase, s.feet_swing, s.feet, ms);
+  if (const char* dir = std::getenv("RETARGET2D_ARTIFACTS")) {
+    std::filesystem::create_directories(dir);
+    sheet(rt, texture, std::string(dir) + "/transfer-" + name + ".png");
+  }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  std::printf("%-28s %6s %7s %9s %7s %7s %7s %7s %5s %8s\n", "pair", "frames", "flipped", "error", "iou", "still",
+              "phase", "swing", "feet", "ms/frame");
+  for (const char* gait : {"gallop", "walk"})
+    for (const auto& [ref_animal, tgt_animal] : paper_pairs()) {
+      const Motion ref = make_motion(ref_animal, gait), truth = make_motion(tgt_animal, gait);
+      const Target t = target_of({truth.character.image, true}, tgt_animal);
+      const Retargeter rt(test::sequence_of(ref), t.mesh.mesh, t.skeleton);
+      const Sequence gt = test::sequence_of(truth);
+      row((ref_animal + "-" + gait + ">" + tgt_animal).c_str(), rt, &gt, t.image.bgra);
+    }
+  for (const char* animal : {"horse", "panther", "camel", "cat"})
+    for (const char* gait : {"gallop", "walk"}) {
+      const Motion ref = make_motion(animal, gait);
+      const Target t = target_of({ref.character.image, true}, animal);
+      const Sequence seq = test::sequence_of(ref);
+      const Retargeter rt(seq, t.mesh.mesh, t.skeleton);
+      row((std::string(animal) + "-" + gait + ">self").c_str(), rt, &seq, t.image.bgra);
+    }
+  const auto data = argc > 1 ? std::optional<std::string>(argv[1]) : test::shared_data();
+  if (!data) {
+    std::printf("real data: skipped (no ../shared/data)\n");
+    return 0;
+  }
+  const Sequence gallop = read_sequence(*data + "/motion/sumner_gallop_2d/horse");
+  const MotionJoints joints = motion_joints(gallop);
+  for (const auto& [name, path] : {std::pair<std::string, std::string>{"sumner-horse>glid-deer", "/characters/glid/deer/image.png"},
+                                   {"sumner-horse>sumner-camel", "/motion/sumner_gallop_2d/camel/image.png"}}) {
+    const Target t = target_of(read_image(*data + path), name);
+    const Retargeter rt(gallop, t.mesh.mesh, t.skeleton, {}, &joints);
+    row(name.c_str(), rt, nullptr, t.image.bgra);
+  }
+  return 0;
+}

@@ -55,6 +55,8 @@ add_library(retarget2d_core
   src/transfer/bone_changes.cpp
   src/transfer/triangle_bones.cpp
   src/transfer/retargeter.cpp
+  src/transfer/leg_slits.cpp
+  src/transfer/target_from_image.cpp
 )
 add_library(retarget2d::core ALIAS retarget2d_core)
 target_include_directories(retarget2d_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -4,7 +4,7 @@
 #include "retarget2d/image/read_image.h"
 #include "retarget2d/io/match_json.h"
 #include "retarget2d/io/run_export.h"
-#include "retarget2d/mesh/mesh_from_image.h"
+#include "retarget2d/transfer/target_from_image.h"
 
 #include <nlohmann/json.hpp>
 
@@ -75,15 +75,9 @@ int run_command(const RunArgs& args) {
   const Sequence sequence = read_sequence(args.reference);
   const Image image = read_image(args.target);
   auto t = std::chrono::steady_clock::now();
-  MeshOptions mesh_options;
-  mesh_options.triangles = args.triangles;
-  ImageMesh target = mesh_from_image(image, args.target, mesh_options);
-  Skeleton skeleton;
-  try {
-    skeleton = skeleton_from_mask(target.foreground.mask);
-  } catch (const InputError& e) {
-    rethrow_with_file(args.target, e);
-  }
+  TargetOptions target_options;
+  target_options.triangles = args.triangles;
+  TargetCharacter target = target_from_image(image, args.target, target_options);
   const double target_s = since(t);
   t = std::chrono::steady_clock::now();
   MotionJoints joints;
@@ -93,12 +87,13 @@ int run_command(const RunArgs& args) {
     rethrow_with_file(args.reference, e);
   }
   const double joints_s = since(t);
-  if (!args.pairs.empty()) options.match.fixed = read_pairs(args.pairs, joints.corrected.skeleton, skeleton);
+  if (!args.pairs.empty()) options.match.fixed = read_pairs(args.pairs, joints.corrected.skeleton, target.skeleton);
 
   t = std::chrono::steady_clock::now();
   std::unique_ptr<Retargeter> rt;
   try {
-    rt = std::make_unique<Retargeter>(sequence, std::move(target.mesh), std::move(skeleton), options, &joints);
+    rt = std::make_unique<Retargeter>(sequence, std::move(target.mesh.mesh), std::move(target.skeleton), options,
+                                      &joints, std::move(target.stems));
   } catch (const InputError& e) {
     rethrow_with_file(args.target, e);
   }

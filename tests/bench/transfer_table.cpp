@@ -14,6 +14,7 @@
 #include "retarget2d/render/render_textured.h"
 #include "retarget2d/skeleton/skeleton_from_mask.h"
 #include "retarget2d/synth/animals.h"
+#include "retarget2d/transfer/target_from_image.h"
 #include "support/test_support.h"
 #include "support/transfer_eval.h"
 
@@ -30,17 +31,13 @@ namespace {
 
 struct Target {
   Image image;
-  ImageMesh mesh;
-  Skeleton skeleton;
+  TargetCharacter character;
 };
 
 Target target_of(const Image& image, const std::string& name) {
-  Target t{image, {}, {}};
-  MeshOptions o;
-  o.triangles = 2000;
-  t.mesh = mesh_from_image(image, name, o);
-  t.skeleton = skeleton_from_mask(t.mesh.foreground.mask);
-  return t;
+  TargetOptions o;
+  o.slits = std::getenv("RETARGET2D_NO_SLITS") == nullptr; // to measure what the slits do
+  return {image, target_from_image(image, name, o)};
 }
 
 // Reference frames (grey) over target frames (textured), every third frame.
@@ -61,8 +58,9 @@ void sheet(const Retargeter& rt, const cv::Mat& texture, const std::string& path
     }
     top.push_back(ref);
     const Eigen::MatrixX2d V = rt.frame(t).V;
-    bottom.push_back(render_textured(texture, V0, V, F,
-                                     cv::Size(static_cast<int>(V.col(0).maxCoeff()) + 10, static_cast<int>(V.col(1).maxCoeff()) + 10)));
+    bottom.push_back(render_textured(
+        texture, V0, V, F,
+        cv::Size(static_cast<int>(V.col(0).maxCoeff()) + 10, static_cast<int>(V.col(1).maxCoeff()) + 10)));
   }
   std::vector<cv::Mat> all = top;
   all.insert(all.end(), bottom.begin(), bottom.end());
@@ -72,7 +70,8 @@ void sheet(const Retargeter& rt, const cv::Mat& texture, const std::string& path
 void row(const char* name, const Retargeter& rt, const Sequence* truth, const cv::Mat& texture) {
   const auto start = std::chrono::steady_clock::now();
   const test::TransferScore s = test::score_transfer(rt, truth);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / s.frames;
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / s.frames;
   if (truth)
     std::printf("%-28s %6d %7d %8.2f%% %7.3f %7.3f %7.2f %7.2f %5d %8.1f\n", name, s.frames, s.flipped, 100 * s.error,
                 s.iou, s.static_iou, s.feet_phase, s.feet_swing, s.feet, ms);
@@ -94,7 +93,8 @@ int main(int argc, char** argv) {
     for (const auto& [ref_animal, tgt_animal] : paper_pairs()) {
       const Motion ref = make_motion(ref_animal, gait), truth = make_motion(tgt_animal, gait);
       const Target t = target_of({truth.character.image, true}, tgt_animal);
-      const Retargeter rt(test::sequence_of(ref), t.mesh.mesh, t.skeleton);
+      const Retargeter rt(test::sequence_of(ref), t.character.mesh.mesh, t.character.skeleton, {}, nullptr,
+                          t.character.stems);
       const Sequence gt = test::sequence_of(truth);
       row((ref_animal + "-" + gait + ">" + tgt_animal).c_str(), rt, &gt, t.image.bgra);
     }
@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
       const Motion ref = make_motion(animal, gait);
       const Target t = target_of({ref.character.image, true}, animal);
       const Sequence seq = test::sequence_of(ref);
-      const Retargeter rt(seq, t.mesh.mesh, t.skeleton);
+      const Retargeter rt(seq, t.character.mesh.mesh, t.character.skeleton, {}, nullptr, t.character.stems);
       row((std::string(animal) + "-" + gait + ">self").c_str(), rt, &seq, t.image.bgra);
     }
   const auto data = argc > 1 ? std::optional<std::string>(argv[1]) : test::shared_data();
@@ -113,10 +113,11 @@ int main(int argc, char** argv) {
   }
   const Sequence gallop = read_sequence(*data + "/motion/sumner_gallop_2d/horse");
   const MotionJoints joints = motion_joints(gallop);
-  for (const auto& [name, path] : {std::pair<std::string, std::string>{"sumner-horse>glid-deer", "/characters/glid/deer/image.png"},
-                                   {"sumner-horse>sumner-camel", "/motion/sumner_gallop_2d/camel/image.png"}}) {
+  for (const auto& [name, path] :
+       {std::pair<std::string, std::string>{"sumner-horse>glid-deer", "/characters/glid/deer/image.png"},
+        {"sumner-horse>sumner-camel", "/motion/sumner_gallop_2d/camel/image.png"}}) {
     const Target t = target_of(read_image(*data + path), name);
-    const Retargeter rt(gallop, t.mesh.mesh, t.skeleton, {}, &joints);
+    const Retargeter rt(gallop, t.character.mesh.mesh, t.character.skeleton, {}, &joints, t.character.stems);
     row(name.c_str(), rt, nullptr, t.image.bgra);
   }
   return 0;

@@ -40,8 +40,10 @@ std::vector<Eigen::MatrixX2d> carried_truth(const Eigen::MatrixX2d& V0, const Se
 
 double silhouette_iou(const Eigen::MatrixX2d& Va, const Eigen::MatrixX3i& Fa, const Eigen::MatrixX2d& Vb,
                       const Eigen::MatrixX3i& Fb) {
-  const Eigen::Vector2d lo = Va.colwise().minCoeff().transpose().cwiseMin(Vb.colwise().minCoeff().transpose()).array() - 2;
-  const Eigen::Vector2d hi = Va.colwise().maxCoeff().transpose().cwiseMax(Vb.colwise().maxCoeff().transpose()).array() + 2;
+  const Eigen::Vector2d lo =
+      Va.colwise().minCoeff().transpose().cwiseMin(Vb.colwise().minCoeff().transpose()).array() - 2;
+  const Eigen::Vector2d hi =
+      Va.colwise().maxCoeff().transpose().cwiseMax(Vb.colwise().maxCoeff().transpose()).array() + 2;
   const cv::Size size(static_cast<int>(hi.x() - lo.x()) + 1, static_cast<int>(hi.y() - lo.y()) + 1);
   const auto raster = [&](const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F) {
     cv::Mat m = cv::Mat::zeros(size, CV_8U);
@@ -138,7 +140,8 @@ TransferScore score_transfer(const Retargeter& rt, const Sequence* truth) {
   };
   for (size_t k = 0; k < feet.size(); ++k) {
     s.feet_phase += mirror * correlation(ref_x[k], tgt_x[k]) / static_cast<double>(feet.size());
-    s.feet_swing += range(tgt_x[k]) / height / std::max(range(ref_x[k]) / ref_height, 1e-9) / static_cast<double>(feet.size());
+    s.feet_swing +=
+        range(tgt_x[k]) / height / std::max(range(ref_x[k]) / ref_height, 1e-9) / static_cast<double>(feet.size());
   }
   s.feet = static_cast<int>(feet.size());
   return s;

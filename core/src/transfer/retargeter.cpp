@@ -111,9 +111,9 @@ Polyline chord_path(const Skeleton& s, const SkeletonGraph& g, int a, int b) {
 } // namespace
 
 Retargeter::Retargeter(Sequence reference, Mesh target, Skeleton target_skeleton, const RetargetOptions& options,
-                       const MotionJoints* joints)
+                       const MotionJoints* joints, std::vector<LegStem> stems)
     : reference_(std::move(reference)), target_(std::move(target)), target_skeleton_(std::move(target_skeleton)),
-      options_(options) {
+      stems_(std::move(stems)), options_(options) {
   joints_ = joints ? *joints : motion_joints(reference_);
   if (joints_.corrected.skeleton.nodes.empty()) throw InputError("the reference has no skeleton");
   if (target_skeleton_.nodes.empty() || target_skeleton_.bones.empty())
@@ -148,13 +148,19 @@ void Retargeter::factorise() {
 
 void Retargeter::rematch() {
   const Skeleton& R = joints_.corrected.skeleton;
-  const Skeleton& T = target_skeleton_;
-  match_ =
-      options_.matcher == "paper" ? match_skeletons_paper(R, T, options_.match) : match_skeletons(R, T, options_.match);
+  match_ = options_.matcher == "paper" ? match_skeletons_paper(R, target_skeleton_, options_.match)
+                                       : match_skeletons(R, target_skeleton_, options_.match);
+  // The transfer moves the matched skeleton with slit stems doubled; where legs part is no longer a node
+  // both follow, so its pair is dropped and each leg's chord runs from the trunk down its own leg.
+  transfer_skeleton_ = split_stems(target_skeleton_, stems_);
+  const Skeleton& T = transfer_skeleton_;
+  std::set<int> parted;
+  for (const LegStem& stem : stems_) parted.insert(stem.part);
   const SkeletonGraph gr(R), gt(T);
   const Eigen::Index nt = static_cast<Eigen::Index>(T.nodes.size());
   std::vector<int> ref_of(static_cast<size_t>(nt), -1); // target node index -> matched reference node index
-  for (const auto& p : match_.pairs) ref_of[static_cast<size_t>(gt.index.at(p.target))] = gr.index.at(p.reference);
+  for (const auto& p : match_.pairs)
+    if (!parted.count(p.target)) ref_of[static_cast<size_t>(gt.index.at(p.target))] = gr.index.at(p.reference);
   const Eigen::MatrixX2d RB = node_positions(R), TB = node_positions(T);
 
   // Orientation: the orthogonal part of the least-squares linear map between matched nodes.
@@ -379,7 +385,7 @@ RetargetFrame Retargeter::frame(int t) const {
   if (t < 0 || t >= frames()) throw std::out_of_range("Retargeter::frame: no frame " + std::to_string(t));
   const size_t ft = static_cast<size_t>(t);
   const Skeleton& R = joints_.corrected.skeleton;
-  const Eigen::MatrixX2d RB = node_positions(R), TB = node_positions(target_skeleton_);
+  const Eigen::MatrixX2d RB = node_positions(R), TB = node_positions(transfer_skeleton_);
   const std::vector<BoneChange> changes = bone_changes(RB, joints_.tracks[ft], chords_);
   const double sigma = Q_.determinant() < 0 ? -1.0 : 1.0;
   const Rigid2& torso = part_motion_[ft][static_cast<size_t>(torso_part_)];
@@ -388,8 +394,8 @@ RetargetFrame Retargeter::frame(int t) const {
 
   RetargetFrame out;
   // Bone matrices down the tree, and the skeleton chained from the root.
-  std::vector<Eigen::Matrix2d> M(target_skeleton_.bones.size(), Eigen::Matrix2d::Identity());
-  std::vector<double> theta(target_skeleton_.bones.size(), root_theta);
+  std::vector<Eigen::Matrix2d> M(transfer_skeleton_.bones.size(), Eigen::Matrix2d::Identity());
+  std::vector<double> theta(transfer_skeleton_.bones.size(), root_theta);
   out.nodes = TB;
   out.nodes.row(root_node_) =
       (root + rotation(root_theta) * (TB.row(root_node_).transpose() - root_target_)).transpose();

@@ -5,6 +5,7 @@
 #include "retarget2d/motion/part_motions.h"
 #include "retarget2d/transfer/bone_changes.h"
 #include "retarget2d/transfer/deformation_solver.h"
+#include "retarget2d/transfer/leg_slits.h"
 #include "retarget2d/transfer/triangle_bones.h"
 
 #include <Eigen/Core>
@@ -29,7 +30,7 @@ struct RetargetOptions {
 // One retargeted frame.
 struct RetargetFrame {
   Eigen::MatrixX2d V;     // #V by 2 target vertex positions
-  Eigen::MatrixX2d nodes; // #nodes by 2 target skeleton nodes, chained from the root
+  Eigen::MatrixX2d nodes; // #nodes by 2 transfer skeleton nodes, chained from the root
   int flipped = 0;        // triangles whose orientation turned over
   double energy = 0;      // the solve's residual, sum area ||D - G||^2 (pixels^2)
   double solve_ms = 0;    // right-hand side and back-substitution
@@ -50,9 +51,10 @@ struct RetargetFrame {
 // of the target's trunk) moves as a rigid fit of the reference's torso part.
 class Retargeter {
 public:
-  // The reference's joints are found from `reference` (motion_joints) unless given.
+  // The reference's joints are found from `reference` (motion_joints) unless given. `stems`: legs the
+  // target's mesh is slit between (target_from_image); the transfer gives each its own stem.
   Retargeter(Sequence reference, Mesh target, Skeleton target_skeleton, const RetargetOptions& options = {},
-             const MotionJoints* joints = nullptr);
+             const MotionJoints* joints = nullptr, std::vector<LegStem> stems = {});
 
   int frames() const { return static_cast<int>(reference_.frames.size()); }
   // The target in reference frame t (0-based).
@@ -67,10 +69,13 @@ public:
   const Sequence& reference() const { return reference_; }
   const MotionJoints& joints() const { return joints_; }
   const Mesh& target() const { return target_; }
-  const Skeleton& target_skeleton() const { return target_skeleton_; }
+  const Skeleton& target_skeleton() const { return target_skeleton_; } // as matched
+  // The skeleton the transfer moves: the matched one with slit stems doubled (split_stems). RetargetFrame's
+  // nodes and face_bones() index it.
+  const Skeleton& transfer_skeleton() const { return transfer_skeleton_; }
   const SkeletonMatch& match() const { return match_; }
   const RetargetOptions& options() const { return options_; }
-  // #F bone index per target face (into target_skeleton().bones).
+  // #F bone index per target face (into transfer_skeleton().bones).
   const Eigen::VectorXi& face_bones() const { return face_bone_; }
   double root_scale() const { return root_scale_; }
 
@@ -85,7 +90,8 @@ private:
   Mesh target_;
   Eigen::MatrixX2d V0_;
   Eigen::MatrixX3i F_;
-  Skeleton target_skeleton_;
+  Skeleton target_skeleton_, transfer_skeleton_;
+  std::vector<LegStem> stems_;
   RetargetOptions options_;
 
   SkeletonMatch match_;

@@ -1,0 +1,29 @@
+#pragma once
+#include "retarget2d/image/read_image.h"
+#include "retarget2d/mesh/mesh_from_image.h"
+#include "retarget2d/skeleton/skeleton.h"
+#include "retarget2d/transfer/leg_slits.h"
+
+#include <string>
+
+namespace retarget2d {
+
+// A target character ready to retarget: its mesh, cut where overlapping legs would glue it (leg_slits),
+// the skeleton of the whole silhouette (what the matching reads) and the stems the slits part (which the
+// transfer doubles, so each such leg has its own bones up to the body).
+struct TargetCharacter {
+  ImageMesh mesh;
+  Skeleton skeleton;
+  std::vector<LegStem> stems;
+  int slit_pixels = 0; // 0 when no legs overlap
+};
+
+struct TargetOptions {
+  int triangles = 2000; // of the mesh
+  bool slits = true;    // cut overlapping legs apart
+};
+
+// Throws InputError naming `name` when the image has no usable character or skeleton.
+TargetCharacter target_from_image(const Image& image, const std::string& name, const TargetOptions& options = {});
+
+} // namespace retarget2d

@@ -1,0 +1,166 @@
+#include "retarget2d/transfer/leg_slits.h"
+
+#include "retarget2d/matching/skeleton_graph.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace retarget2d {
+
+LegSlits leg_slits(const cv::Mat& mask, const Skeleton& s, const BodyPlan& plan) {
+  LegSlits out;
+  out.mask = cv::Mat::zeros(mask.size(), CV_8U);
+  if (plan.trunk.empty()) return out;
+  const SkeletonGraph g(s);
+  const auto at = [&](int i) {
+    return Eigen::Vector2d(s.nodes[static_cast<size_t>(i)].x, s.nodes[static_cast<size_t>(i)].y);
+  };
+  std::vector<bool> trunk(s.nodes.size(), false);
+  for (const int n : plan.trunk) trunk[static_cast<size_t>(n)] = true;
+  const auto inside = [&](const Eigen::Vector2d& p) {
+    const int x = static_cast<int>(std::lround(p.x())), y = static_cast<int>(std::lround(p.y()));
+    return x >= 0 && y >= 0 && x < mask.cols && y < mask.rows && mask.at<uchar>(y, x) != 0;
+  };
+  // Every leg end (toes and heels too: a foot may be one end or two), by leg role.
+  std::vector<int> ends[2];
+  for (size_t i = 0; i < s.nodes.size(); ++i)
+    if (g.next[i].size() == 1 && (plan.role[i] == Role::FrontLeg || plan.role[i] == Role::HindLeg))
+      ends[plan.role[i] == Role::FrontLeg ? 0 : 1].push_back(static_cast<int>(i));
+  std::vector<std::pair<int, int>> pairs;
+  for (const auto& group : ends)
+    for (size_t i = 0; i < group.size(); ++i)
+      for (size_t j = i + 1; j < group.size(); ++j) pairs.emplace_back(group[i], group[j]);
+  std::set<int> cut; // nodes where legs part, each cut once
+  for (const auto& [ea, eb] : pairs) {
+    const std::vector<int> a = g.path_to(ea, trunk), b = g.path_to(eb, trunk);
+    if (a.back() != b.back() || !trunk[static_cast<size_t>(a.back())]) continue;
+    // Walk down from the trunk while both legs share the path: the last shared node is where they part.
+    size_t shared = 0;
+    while (shared + 1 < std::min(a.size(), b.size()) && a[a.size() - 2 - shared] == b[b.size() - 2 - shared]) ++shared;
+    if (shared == 0) continue; // they part at the trunk: nothing glued
+    const int part = a[a.size() - 1 - shared], top = a.back();
+    // The stem, from where the legs part up to the trunk, along its bones' paths.
+    std::vector<Eigen::Vector2d> stem;
+    for (size_t k = a.size() - 1 - shared; k + 1 < a.size(); ++k)
+      for (const auto& link : g.next[static_cast<size_t>(a[k])]) {
+        if (link.to != a[k + 1]) continue;
+        const Skeleton::Bone& bone = s.bones[static_cast<size_t>(link.bone)];
+        const bool forward = g.index.at(bone.from) == a[k];
+        for (Eigen::Index i = 0; i < bone.path.rows(); ++i)
+          stem.push_back(bone.path.row(forward ? i : bone.path.rows() - 1 - i).transpose());
+        break;
+      }
+    const double r_top = std::max(s.nodes[static_cast<size_t>(top)].radius, 1.0);
+    const double r_part = std::max(s.nodes[static_cast<size_t>(part)].radius, 1.0);
+    // Two legs, not a toe and a heel: each reaches at least three thicknesses below where they part.
+    if ((at(ea) - at(part)).norm() < 3 * r_part || (at(eb) - at(part)).norm() < 3 * r_part || !cut.insert(part).second)
+      continue;
+    // The notch: down the bisector of the two legs from where they part, to the background.
+    const Eigen::Vector2d p = at(part);
+    const Eigen::Vector2d da = (at(a[a.size() - 2 - shared]) - p).normalized(),
+                          db = (at(b[b.size() - 2 - shared]) - p).normalized();
+    Eigen::Vector2d down = da + db;
+    if (down.norm() < 1e-9) continue;
+    down.normalize();
+    // Legs may touch all the way down: search as far as the shorter leg reaches.
+    double reach = 0;
+    for (const auto* leg : {&a, &b}) {
+      const double d = (at(leg->front()) - p).norm() + 2 * r_part;
+      reach = reach == 0 ? d : std::min(reach, d);
+    }
+    Eigen::Vector2d notch = p;
+    for (double t = 0; t < reach && inside(notch); t += 0.5) notch = p + t * down;
+    if (inside(notch)) continue; // no background between them: not two legs side by side
+    std::vector<cv::Point> line{cv::Point(static_cast<int>(std::lround(notch.x() + down.x())),
+                                          static_cast<int>(std::lround(notch.y() + down.y())))};
+    for (const Eigen::Vector2d& q : stem) {
+      if ((q - at(top)).norm() < r_top) break;
+      line.emplace_back(static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y())));
+    }
+    if (line.size() < 2) continue;
+    const int width = std::clamp(static_cast<int>(std::lround(0.08 * r_part)), 2, 6);
+    cv::polylines(out.mask, line, false, cv::Scalar(255), width, cv::LINE_8);
+    const auto id = [&](int i) { return s.nodes[static_cast<size_t>(i)].id; };
+    out.stems.push_back({id(top), id(part), id(a[a.size() - 2 - shared]), id(b[b.size() - 2 - shared])});
+  }
+  return out;
+}
+
+Skeleton split_stems(const Skeleton& skeleton, const std::vector<LegStem>& stems) {
+  Skeleton out = skeleton;
+  int next_id = 0;
+  for (const auto& n : out.nodes) next_id = std::max(next_id, n.id + 1);
+  int next_bone = 0;
+  for (const auto& b : out.bones) next_bone = std::max(next_bone, b.id + 1);
+  for (const LegStem& stem : stems) {
+    const SkeletonGraph g(out);
+    if (!g.index.count(stem.top) || !g.index.count(stem.part) || !g.index.count(stem.leg_a) ||
+        !g.index.count(stem.leg_b))
+      continue;
+    std::vector<bool> goal(out.nodes.size(), false);
+    goal[static_cast<size_t>(g.index.at(stem.top))] = true;
+    const std::vector<int> chain = g.path_to(g.index.at(stem.part), goal); // part ... top
+    if (chain.size() < 2 || chain.back() != g.index.at(stem.top)) continue;
+    const auto pos = [&](int id) {
+      const Skeleton::Node& n = node(out, id);
+      return Eigen::Vector2d(n.x, n.y);
+    };
+    // Which side leg b lies on, across the stem where the legs part.
+    const Eigen::Vector2d up = (pos(out.nodes[static_cast<size_t>(chain[1])].id) - pos(stem.part)).normalized();
+    Eigen::Vector2d side(-up.y(), up.x());
+    if (side.dot(pos(stem.leg_b) - pos(stem.leg_a)) < 0) side = -side;
+    const double r = std::max(node(out, stem.part).radius, 1.0);
+    // Arc length from the top along the chain, for the offsets.
+    std::vector<double> from_top(chain.size(), 0);
+    for (size_t k = chain.size() - 1; k-- > 0;)
+      from_top[k] = from_top[k + 1] + (pos(out.nodes[static_cast<size_t>(chain[k])].id) -
+                                       pos(out.nodes[static_cast<size_t>(chain[k + 1])].id))
+                                          .norm();
+    const double total = std::max(from_top[0], 1e-9);
+    const auto shift = [&](const Eigen::Vector2d& q, double sign) {
+      // By the point's own distance from the top, measured straight: paths are close to their chords.
+      const double w = std::clamp((q - pos(stem.top)).norm() / total, 0.0, 1.0);
+      return Eigen::Vector2d(q + sign * 0.5 * r * w * side);
+    };
+    std::map<int, int> copy; // original node id -> its copy for leg b
+    for (size_t k = 0; k + 1 < chain.size(); ++k) {
+      Skeleton::Node n = out.nodes[static_cast<size_t>(chain[k])];
+      const Eigen::Vector2d q = pos(n.id);
+      n.id = next_id++;
+      copy[out.nodes[static_cast<size_t>(chain[k])].id] = n.id;
+      n.x = shift(q, 1).x(), n.y = shift(q, 1).y();
+      out.nodes.push_back(n);
+    }
+    copy[stem.top] = stem.top;
+    for (size_t k = 0; k + 1 < chain.size(); ++k) {
+      Skeleton::Node& n = out.nodes[static_cast<size_t>(chain[k])];
+      const Eigen::Vector2d q = shift(Eigen::Vector2d(n.x, n.y), -1);
+      n.x = q.x(), n.y = q.y();
+    }
+    const size_t bones = out.bones.size();
+    for (size_t i = 0; i < bones; ++i) {
+      Skeleton::Bone& b = out.bones[i];
+      const bool on_stem = copy.count(b.from) && copy.count(b.to);
+      if (on_stem) {
+        Skeleton::Bone c = b;
+        c.id = next_bone++;
+        c.from = copy[b.from], c.to = copy[b.to];
+        for (Eigen::Index j = 0; j < b.path.rows(); ++j) {
+          c.path.row(j) = shift(b.path.row(j).transpose(), 1).transpose();
+          b.path.row(j) = shift(b.path.row(j).transpose(), -1).transpose();
+        }
+        out.bones.push_back(c);
+      } else if ((b.from == stem.part && b.to == stem.leg_b) || (b.to == stem.part && b.from == stem.leg_b)) {
+        (b.from == stem.part ? b.from : b.to) = copy[stem.part];
+      }
+    }
+  }
+  label_by_degree(out);
+  return out;
+}
+
+} // namespace retarget2d

@@ -1,0 +1,36 @@
+#include "retarget2d/transfer/target_from_image.h"
+
+#include "retarget2d/error.h"
+#include "retarget2d/image/foreground_mask.h"
+#include "retarget2d/matching/body_plan.h"
+#include "retarget2d/skeleton/skeleton_from_mask.h"
+#include "retarget2d/transfer/leg_slits.h"
+
+namespace retarget2d {
+
+TargetCharacter target_from_image(const Image& image, const std::string& name, const TargetOptions& o) {
+  MeshOptions options;
+  options.triangles = o.triangles;
+  TargetCharacter out;
+  try {
+    const ForegroundMask whole = foreground_mask(image);
+    const Skeleton first = skeleton_from_mask(whole.mask);
+    LegSlits slits;
+    if (o.slits) slits = leg_slits(whole.mask, first, body_plan(first));
+    out.stems = slits.stems;
+    out.slit_pixels = slits.mask.empty() ? 0 : cv::countNonZero(slits.mask);
+    ForegroundMask cut = whole;
+    if (out.slit_pixels > 0) {
+      cut.mask = whole.mask.clone();
+      cut.mask.setTo(0, slits.mask);
+    }
+    out.mesh = mesh_from_foreground(cut, image.bgra.cols, image.bgra.rows, options);
+    out.skeleton = first;
+  } catch (const InputError& e) {
+    if (std::string(e.what()).rfind(name, 0) == 0) throw;
+    rethrow_with_file(name, e);
+  }
+  return out;
+}
+
+} // namespace retarget2d

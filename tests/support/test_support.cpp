@@ -2,6 +2,7 @@
 
 #include <gif_lib.h>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 
 #include <array>
 #include <cstdio>
@@ -60,6 +61,24 @@ cv::Mat quadruped(int width, const cv::Scalar& fg, const cv::Scalar& bg) {
   limb(P(72, 40), P(75, 56), 6), limb(P(75, 56), P(73, 72), 4);
   limb(P(23, 30), P(10, 45), 3); // tail
   return img;
+}
+
+int gif_frame_count(const std::string& path) {
+  int error = 0;
+  GifFileType* gif = DGifOpenFileName(path.c_str(), &error);
+  if (!gif) return -1;
+  const int n = DGifSlurp(gif) == GIF_OK ? gif->ImageCount : -1;
+  DGifCloseFile(gif, &error);
+  return n;
+}
+
+int video_frame_count(const std::string& path) {
+  cv::VideoCapture video(path);
+  if (!video.isOpened()) return -1;
+  int n = 0;
+  cv::Mat frame;
+  while (video.read(frame)) ++n;
+  return n;
 }
 
 void write_gif(const std::string& path, const cv::Mat& gray, int transparent) {

@@ -37,6 +37,10 @@ cv::Mat quadruped(int width, const cv::Scalar& fg, const cv::Scalar& bg);
 // `transparent` (-1 for none) transparent.
 void write_gif(const std::string& path, const cv::Mat& gray, int transparent = -1);
 
+// Frames in an animated GIF (giflib) and in a video (decoded one by one through OpenCV); -1 when unreadable.
+int gif_frame_count(const std::string& path);
+int video_frame_count(const std::string& path);
+
 // The retarget2d program built beside the tests.
 std::string cli_path();
 

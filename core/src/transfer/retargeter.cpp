@@ -129,7 +129,8 @@ Retargeter::Retargeter(Sequence reference, Mesh target, Skeleton target_skeleton
   // Characters of wildly different sizes are a units mistake (one in pixels, one in metres), not a pair.
   if (!(ra > 0) || !(ta > 0) || std::sqrt(std::max(ra, ta) / std::min(ra, ta)) > 20)
     throw InputError("the reference and the target differ in size by more than 20 times (" +
-                     std::to_string(std::sqrt(ra)) + " against " + std::to_string(std::sqrt(ta)) + " pixels)");
+                     std::to_string(std::lround(std::sqrt(ra))) + " against " +
+                     std::to_string(std::lround(std::sqrt(ta))) + " pixels, square roots of their areas)");
   root_scale_ = options_.root_scale > 0 ? options_.root_scale : std::sqrt(ta / ra);
   rematch();
   factorise();
@@ -256,91 +257,91 @@ void Retargeter::rematch() {
   chords_.resize(static_cast<Eigen::Index>(chord_list.size()), 2);
   for (size_t c = 0; c < chord_list.size(); ++c)
     chords_.row(static_cast<Eigen::Index>(c)) << chord_list[c].first, chord_list[c].second;
-  std::vector<Polyline> paths;
-  for (const auto& [a, d] : chord_list) paths.push_back(chord_path(R, gr, a, d));
+  // The target triangles: the bone nearest inside the shape, a triangle reached from the skeleton nearest
+  // to nothing (cut off) following the root's first bone.
+  const TriangleBones near = triangle_bones(V0_, F_, T);
+  face_bone_ = near.bone;
+  for (Eigen::Index f = 0; f < F_.rows(); ++f)
+    if (face_bone_(f) < 0) face_bone_(f) = bone_order_.front();
+  if (options_.carry_parts) {
+    std::vector<Polyline> paths;
+    for (const auto& [a, d] : chord_list) paths.push_back(chord_path(R, gr, a, d));
 
-  // Each reference part's chord: among the chords whose path crosses it, the one whose turns agree best
-  // with the part's own rigid motion over the frames the mesh follows.
-  const int parts = joints_.parts.size() ? joints_.parts.maxCoeff() + 1 : 0;
-  std::vector<std::set<int>> crossing(static_cast<size_t>(parts));
-  for (size_t c = 0; c < paths.size(); ++c)
-    for (double t = 0; t <= paths[c].length(); t += std::max(paths[c].length() / 64, 1e-9)) {
+    // Each reference part's chord: among the chords whose path crosses it, the one whose turns agree best
+    // with the part's own rigid motion over the frames the mesh follows.
+    const int parts = joints_.parts.size() ? joints_.parts.maxCoeff() + 1 : 0;
+    std::vector<std::set<int>> crossing(static_cast<size_t>(parts));
+    for (size_t c = 0; c < paths.size(); ++c)
+      for (double t = 0; t <= paths[c].length(); t += std::max(paths[c].length() / 64, 1e-9)) {
+        Eigen::Vector2d q, tangent;
+        double r;
+        paths[c].at(t, q, tangent, r);
+        const auto hit = ref_faces.locate(q);
+        if (hit.face >= 0 && hit.distance == 0)
+          crossing[static_cast<size_t>(joints_.parts(hit.face))].insert(static_cast<int>(c));
+        if (paths[c].length() == 0) break;
+      }
+    std::vector<std::vector<BoneChange>> changes;
+    for (const auto& track : joints_.tracks) changes.push_back(bone_changes(RB, track, chords_));
+    std::vector<int> part_chord(static_cast<size_t>(parts), -1);
+    for (int p = 0; p < parts; ++p) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const int c : crossing[static_cast<size_t>(p)]) {
+        double cost = 0;
+        for (size_t t = 0; t < changes.size(); ++t) {
+          if (t < joints_.distance.frame_used.size() && !joints_.distance.frame_used[t]) continue;
+          const Eigen::Matrix2d& Rp = part_motion_[t][static_cast<size_t>(p)].R;
+          const double e = wrap(changes[t][static_cast<size_t>(c)].theta - std::atan2(Rp(1, 0), Rp(0, 0)));
+          cost += e * e;
+        }
+        if (cost < best) best = cost, part_chord[static_cast<size_t>(p)] = c;
+      }
+    }
+
+    std::vector<std::vector<int>> chord_bones(chord_list.size());
+    for (const int b : bone_order_)
+      if (bone_chord_[static_cast<size_t>(b)] >= 0)
+        chord_bones[static_cast<size_t>(bone_chord_[static_cast<size_t>(b)])].push_back(b);
+    // Chains hang from chains: a carried triangle may move to its bone's parent or child chain (a thigh region
+    // inside the body, a trunk region reaching down a leg's top), never to a sibling (where a reference's near
+    // and far legs overlap, their parts interleave).
+    std::vector<int> chord_parent(chord_list.size(), -1);
+    for (size_t c = 0; c < chord_list.size(); ++c) {
+      int p = bone_parent_[static_cast<size_t>(chord_bones[c].front())];
+      while (p >= 0 && bone_chord_[static_cast<size_t>(p)] < 0) p = bone_parent_[static_cast<size_t>(p)];
+      chord_parent[c] = p >= 0 ? bone_chord_[static_cast<size_t>(p)] : -1;
+    }
+    for (Eigen::Index f = 0; f < F_.rows(); ++f) {
+      const int b = near.bone(f);
+      if (b < 0) continue;
+      const int c = bone_chord_[static_cast<size_t>(b)];
+      if (c < 0) continue;
+      // Arc length from the chain's start (the bone's path runs from its `from` node, which may be its child).
+      const bool forward = gt.index.at(T.bones[static_cast<size_t>(b)].from) == oriented_(b, 0);
+      const double along = forward ? near.along(f) : length_of(b) - near.along(f);
+      const double s =
+          (chain_before[static_cast<size_t>(b)] + along) / std::max(chain_length[static_cast<size_t>(b)], 1e-9);
       Eigen::Vector2d q, tangent;
       double r;
-      paths[c].at(t, q, tangent, r);
-      const auto hit = ref_faces.locate(q);
-      if (hit.face >= 0 && hit.distance == 0)
-        crossing[static_cast<size_t>(joints_.parts(hit.face))].insert(static_cast<int>(c));
-      if (paths[c].length() == 0) break;
-    }
-  std::vector<std::vector<BoneChange>> changes;
-  for (const auto& track : joints_.tracks) changes.push_back(bone_changes(RB, track, chords_));
-  std::vector<int> part_chord(static_cast<size_t>(parts), -1);
-  for (int p = 0; p < parts; ++p) {
-    double best = std::numeric_limits<double>::infinity();
-    for (const int c : crossing[static_cast<size_t>(p)]) {
-      double cost = 0;
-      for (size_t t = 0; t < changes.size(); ++t) {
-        if (t < joints_.distance.frame_used.size() && !joints_.distance.frame_used[t]) continue;
-        const Eigen::Matrix2d& Rp = part_motion_[t][static_cast<size_t>(p)].R;
-        const double e = wrap(changes[t][static_cast<size_t>(c)].theta - std::atan2(Rp(1, 0), Rp(0, 0)));
-        cost += e * e;
-      }
-      if (cost < best) best = cost, part_chord[static_cast<size_t>(p)] = c;
-    }
-  }
-
-  // The target triangles: nearest bone inside the shape, then carried onto the reference to take the bone
-  // of the part they land in.
-  const TriangleBones near = triangle_bones(V0_, F_, T);
-  std::vector<std::vector<int>> chord_bones(chord_list.size());
-  for (const int b : bone_order_)
-    if (bone_chord_[static_cast<size_t>(b)] >= 0)
-      chord_bones[static_cast<size_t>(bone_chord_[static_cast<size_t>(b)])].push_back(b);
-  // Chains hang from chains: a carried triangle may move to its bone's parent or child chain (a thigh region
-  // inside the body, a trunk region reaching down a leg's top), never to a sibling (where a reference's near
-  // and far legs overlap, their parts interleave).
-  std::vector<int> chord_parent(chord_list.size(), -1);
-  for (size_t c = 0; c < chord_list.size(); ++c) {
-    int p = bone_parent_[static_cast<size_t>(chord_bones[c].front())];
-    while (p >= 0 && bone_chord_[static_cast<size_t>(p)] < 0) p = bone_parent_[static_cast<size_t>(p)];
-    chord_parent[c] = p >= 0 ? bone_chord_[static_cast<size_t>(p)] : -1;
-  }
-  face_bone_ = near.bone;
-  for (Eigen::Index f = 0; f < F_.rows(); ++f) {
-    const int b = near.bone(f);
-    if (b < 0) {
-      face_bone_(f) = bone_order_.front();
-      continue;
-    }
-    const int c = bone_chord_[static_cast<size_t>(b)];
-    if (c < 0) continue;
-    // Arc length from the chain's start (the bone's path runs from its `from` node, which may be its child).
-    const bool forward = gt.index.at(T.bones[static_cast<size_t>(b)].from) == oriented_(b, 0);
-    const double along = forward ? near.along(f) : length_of(b) - near.along(f);
-    const double s =
-        (chain_before[static_cast<size_t>(b)] + along) / std::max(chain_length[static_cast<size_t>(b)], 1e-9);
-    Eigen::Vector2d q, tangent;
-    double r;
-    paths[static_cast<size_t>(c)].at(s * paths[static_cast<size_t>(c)].length(), q, tangent, r);
-    const double across = (forward ? 1.0 : -1.0) * near.across(f) * sigma;
-    const Eigen::Vector2d carried = q + across * r * Eigen::Vector2d(tangent.y(), -tangent.x());
-    const int landed = part_chord[static_cast<size_t>(joints_.parts(ref_faces.locate(carried).face))];
-    if (landed < 0 || landed == c ||
-        (chord_parent[static_cast<size_t>(landed)] != c && chord_parent[static_cast<size_t>(c)] != landed))
-      continue;
-    // The bone of that chord's chain nearest the triangle.
-    const Eigen::Vector2d centroid = (V0_.row(F_(f, 0)) + V0_.row(F_(f, 1)) + V0_.row(F_(f, 2))).transpose() / 3.0;
-    double nearest = std::numeric_limits<double>::infinity();
-    for (const int k : chord_bones[static_cast<size_t>(landed)]) {
-      const auto& path = T.bones[static_cast<size_t>(k)].path;
-      for (Eigen::Index i = 0; i < path.rows(); ++i) {
-        const double d = (path.row(i).transpose() - centroid).norm();
-        if (d < nearest) nearest = d, face_bone_(f) = k;
+      paths[static_cast<size_t>(c)].at(s * paths[static_cast<size_t>(c)].length(), q, tangent, r);
+      const double across = (forward ? 1.0 : -1.0) * near.across(f) * sigma;
+      const Eigen::Vector2d carried = q + across * r * Eigen::Vector2d(tangent.y(), -tangent.x());
+      const int landed = part_chord[static_cast<size_t>(joints_.parts(ref_faces.locate(carried).face))];
+      if (landed < 0 || landed == c ||
+          (chord_parent[static_cast<size_t>(landed)] != c && chord_parent[static_cast<size_t>(c)] != landed))
+        continue;
+      // The bone of that chord's chain nearest the triangle.
+      const Eigen::Vector2d centroid = (V0_.row(F_(f, 0)) + V0_.row(F_(f, 1)) + V0_.row(F_(f, 2))).transpose() / 3.0;
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const int k : chord_bones[static_cast<size_t>(landed)]) {
+        const auto& path = T.bones[static_cast<size_t>(k)].path;
+        for (Eigen::Index i = 0; i < path.rows(); ++i) {
+          const double d = (path.row(i).transpose() - centroid).norm();
+          if (d < nearest) nearest = d, face_bone_(f) = k;
+        }
       }
     }
   }
-
   smooth_face_bones();
 
   // The root's vertices: within the trunk's half-thickness of the root (at least three).

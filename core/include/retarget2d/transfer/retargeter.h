@@ -25,6 +25,12 @@ struct RetargetOptions {
   // left free by the gradients, so a small weight pins it without fighting them (firm constraints at
   // every node fold triangles at the joints).
   double weight = 1e-3;
+  // Carry the reference's near-rigid parts onto the target through the matched skeleton, so a target
+  // triangle follows the bone of the reference part it corresponds to rather than its nearest bone. Off by
+  // default: measured on the project's pairs (transfer_table) it loses 0.1 to 0.4 % of vertex error and
+  // 0.01 to 0.03 IoU against the nearest bone inside the shape, which already gives the leg tops inside the
+  // body to their legs.
+  bool carry_parts = false;
 };
 
 // One retargeted frame.
@@ -44,11 +50,12 @@ struct RetargetFrame {
 // How a target triangle moves: each target bone follows a chord of the reference skeleton, the two
 // reference nodes matched to the nearest matched nodes at its ends (so a knee the other side lacks does not
 // cut a limb's chord); it takes the chord's turn and length ratio in its own frame, mirrored when the
-// characters face opposite ways. A target triangle follows the bone the reference's near-rigid parts give
-// it: its position relative to its nearest bone, carried onto the reference through the matched skeleton,
-// lands in a reference part, and that part's bone is the chord whose turns agree with the part's own rigid
-// motion (so the thigh and upper arm inside the body outline swing with their legs). The root (the middle
-// of the target's trunk) moves as a rigid fit of the reference's torso part.
+// characters face opposite ways. A target triangle follows the bone nearest to it inside the shape
+// (majority-smoothed over its neighbours), or with carry_parts the bone the reference's near-rigid parts
+// give it: its position relative to its nearest bone, carried onto the reference through the matched
+// skeleton, lands in a reference part, and that part's bone is the chord whose turns agree with the part's
+// own rigid motion. The root (the middle of the target's trunk) moves as a rigid fit of the reference's
+// torso part.
 class Retargeter {
 public:
   // The reference's joints are found from `reference` (motion_joints) unless given. `stems`: legs the

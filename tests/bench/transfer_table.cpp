@@ -40,31 +40,44 @@ Target target_of(const Image& image, const std::string& name) {
   return {image, target_from_image(image, name, o)};
 }
 
-// Reference frames (grey) over target frames (textured), every third frame.
-void sheet(const Retargeter& rt, const cv::Mat& texture, const std::string& path) {
-  Eigen::MatrixX2d V0, RV;
-  Eigen::MatrixX3i F, RF;
+// A BGRA canvas holding every point of V, with the offset that puts them on it.
+cv::Mat canvas_for(const Eigen::MatrixX2d& V, Eigen::RowVector2d& offset) {
+  offset = V.colwise().minCoeff().array() - 10;
+  const Eigen::RowVector2d size = V.colwise().maxCoeff() - offset;
+  return cv::Mat(static_cast<int>(size.y()) + 10, static_cast<int>(size.x()) + 10, CV_8UC4, cv::Scalar(0, 0, 0, 0));
+}
+
+cv::Mat flat(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, const cv::Scalar& colour) {
+  Eigen::RowVector2d o;
+  cv::Mat m = canvas_for(V, o);
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    cv::Point p[3];
+    for (int k = 0; k < 3; ++k) p[k] = cv::Point(static_cast<int>(V(F(f, k), 0) - o.x()), static_cast<int>(V(F(f, k), 1) - o.y()));
+    cv::fillConvexPoly(m, p, 3, colour, cv::LINE_AA);
+  }
+  return m;
+}
+
+// Eight frames: the reference (grey), the retargeted target (textured) and, when there is one, the
+// target's own ground-truth motion (blue).
+void sheet(const Retargeter& rt, const cv::Mat& texture, const Sequence* truth, const std::string& path) {
+  Eigen::MatrixX2d V0, RV, GV;
+  Eigen::MatrixX3i F, RF, GF;
   mesh_to_matrices(rt.target(), V0, F);
   mesh_to_matrices(rt.reference().base, RV, RF);
-  std::vector<cv::Mat> top, bottom;
+  if (truth) mesh_to_matrices(truth->base, GV, GF);
+  std::vector<cv::Mat> rows[3];
   for (int t = 0; t < rt.frames(); t += std::max(1, rt.frames() / 8)) {
-    const Eigen::MatrixX2d& R = rt.reference().frames[static_cast<size_t>(t)];
-    cv::Mat ref(static_cast<int>(R.col(1).maxCoeff()) + 10, static_cast<int>(R.col(0).maxCoeff()) + 10, CV_8UC4,
-                cv::Scalar(0, 0, 0, 0));
-    for (Eigen::Index f = 0; f < RF.rows(); ++f) {
-      cv::Point p[3];
-      for (int k = 0; k < 3; ++k) p[k] = cv::Point(static_cast<int>(R(RF(f, k), 0)), static_cast<int>(R(RF(f, k), 1)));
-      cv::fillConvexPoly(ref, p, 3, cv::Scalar(110, 110, 110, 255), cv::LINE_AA);
-    }
-    top.push_back(ref);
+    rows[0].push_back(flat(rt.reference().frames[static_cast<size_t>(t)], RF, cv::Scalar(110, 110, 110, 255)));
     const Eigen::MatrixX2d V = rt.frame(t).V;
-    bottom.push_back(render_textured(
-        texture, V0, V, F,
-        cv::Size(static_cast<int>(V.col(0).maxCoeff()) + 10, static_cast<int>(V.col(1).maxCoeff()) + 10)));
+    Eigen::RowVector2d o;
+    const cv::Mat c = canvas_for(V, o);
+    rows[1].push_back(render_textured(texture, V0, V.rowwise() - o, F, c.size()));
+    if (truth) rows[2].push_back(flat(truth->frames[static_cast<size_t>(t)], GF, cv::Scalar(200, 120, 40, 255)));
   }
-  std::vector<cv::Mat> all = top;
-  all.insert(all.end(), bottom.begin(), bottom.end());
-  write_image(contact_sheet(all, {}, static_cast<int>(top.size()), 220), path);
+  std::vector<cv::Mat> all;
+  for (const auto& r : rows) all.insert(all.end(), r.begin(), r.end());
+  write_image(contact_sheet(all, {}, static_cast<int>(rows[0].size()), 220), path);
 }
 
 void row(const char* name, const Retargeter& rt, const Sequence* truth, const cv::Mat& texture) {
@@ -80,7 +93,7 @@ void row(const char* name, const Retargeter& rt, const Sequence* truth, const cv
                 s.feet_phase, s.feet_swing, s.feet, ms);
   if (const char* dir = std::getenv("RETARGET2D_ARTIFACTS")) {
     std::filesystem::create_directories(dir);
-    sheet(rt, texture, std::string(dir) + "/transfer-" + name + ".png");
+    sheet(rt, texture, truth, std::string(dir) + "/transfer-" + name + ".png");
   }
 }
 

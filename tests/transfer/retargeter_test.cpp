@@ -1,4 +1,5 @@
 #include "retarget2d/error.h"
+#include "retarget2d/motion/deformation_gradients.h"
 #include "retarget2d/synth/animals.h"
 #include "retarget2d/transfer/retargeter.h"
 #include "retarget2d/transfer/target_from_image.h"
@@ -7,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 using namespace retarget2d;
@@ -70,40 +72,59 @@ TEST(Retargeter, ThePapersSixPairsGallopWithoutFolding) {
   }
 }
 
-// Thighs and upper arms inside the body outline swing with their legs: the triangles just above where each
-// leg leaves the body follow a leg bone, not the trunk.
-TEST(Retargeter, LegTopsInsideTheBodyFollowTheirLegs) {
+// Thighs and upper arms inside the body outline swing with their legs: where a leg leaves the trunk and the
+// truth's triangles turn away from the trunk, ours turn closer to them than the trunk does. Measured: 22.0
+// against 26.2 degrees on the camel (the near and far legs' tops share those triangles in a single-layer
+// drawing, and the truth turns them opposite ways; carry_parts gives 21.8).
+TEST(Retargeter, LegTopsInsideTheBodySwingWithTheirLegs) {
   const Pair p = pair("horse", "camel", "gallop");
   const Retargeter rt = retargeter(p);
-  const Skeleton& T = rt.transfer_skeleton();
+  const Skeleton& T = rt.target_skeleton();
   const BodyPlan& plan = rt.match().target_plan;
   Eigen::MatrixX2d V0;
   Eigen::MatrixX3i F;
   mesh_to_matrices(rt.target(), V0, F);
-  // Trunk bones: both ends on the trunk.
-  std::vector<bool> on_trunk(T.nodes.size(), false);
-  for (const int n : plan.trunk) on_trunk[static_cast<size_t>(n)] = true;
-  std::map<int, size_t> index;
-  for (size_t i = 0; i < T.nodes.size(); ++i) index[T.nodes[i].id] = i;
-  int leg = 0, trunk = 0;
+  const Eigen::MatrixX4d inverses = edge_matrix_inverses(V0, F);
+  const auto turn = [](const Eigen::MatrixX4d& D, Eigen::Index f) {
+    return std::atan2(D(f, 2) - D(f, 1), D(f, 0) + D(f, 3));
+  };
+  // Leg tops: below each trunk end (a hip, a withers), between a third and the whole of its half-thickness
+  // down, within a third aside; the trunk: around the trunk's middle.
+  std::vector<Eigen::Index> tops, middle;
+  const Eigen::Vector2d mid = 0.5 * (plan.hind + plan.front);
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
     const Eigen::Vector2d c = (V0.row(F(f, 0)) + V0.row(F(f, 1)) + V0.row(F(f, 2))).transpose() / 3.0;
-    // Inside the body: between the trunk line and the belly, within a trunk thickness of a leg's top.
-    bool near_top = false;
-    for (const int n : plan.trunk) {
+    for (const int n : {plan.trunk.front(), plan.trunk.back()}) {
       const auto& node = T.nodes[static_cast<size_t>(n)];
-      const Eigen::Vector2d q(node.x, node.y);
-      const double along = (c - q).dot(plan.down);
-      const double aside = (c - q - along * plan.down).norm();
-      near_top |= along > 0.3 * node.radius && along < 0.9 * node.radius && aside < 0.3 * node.radius;
+      const Eigen::Vector2d d = c - Eigen::Vector2d(node.x, node.y);
+      const double down = d.dot(plan.down), aside = (d - down * plan.down).norm();
+      if (down > 0.3 * node.radius && down < node.radius && aside < 0.3 * node.radius) tops.push_back(f);
     }
-    if (!near_top) continue;
-    const Skeleton::Bone& b = T.bones[static_cast<size_t>(rt.face_bones()(f))];
-    (on_trunk[index[b.from]] && on_trunk[index[b.to]] ? trunk : leg) += 1;
+    if ((c - mid).norm() < 0.3 * T.nodes[static_cast<size_t>(plan.trunk.front())].radius) middle.push_back(f);
   }
-  std::printf("  leg tops inside the camel's body: %d triangles follow a leg, %d the trunk\n", leg, trunk);
-  EXPECT_GT(leg, 10);
-  EXPECT_GT(leg, 2 * trunk);
+  ASSERT_GT(tops.size(), 10u);
+  ASSERT_GT(middle.size(), 3u);
+  const std::vector<Eigen::MatrixX2d> truth = test::carried_truth(V0, test::sequence_of(p.truth));
+  // Only where the truth's leg top does swing away from the trunk (by 8 degrees or more): over the hip the
+  // single-layer drawing is partly body, partly thigh.
+  double ours = 0, trunk = 0;
+  int n = 0;
+  for (int t = 0; t < rt.frames(); ++t) {
+    const Eigen::MatrixX4d D = deformation_gradients(inverses, F, rt.frame(t).V);
+    const Eigen::MatrixX4d G = deformation_gradients(inverses, F, truth[static_cast<size_t>(t)]);
+    double body = 0;
+    for (const Eigen::Index f : middle) body += turn(G, f) / static_cast<double>(middle.size());
+    for (const Eigen::Index f : tops) {
+      const double off = std::abs(std::remainder(body - turn(G, f), 2 * M_PI));
+      if (off < 8 * M_PI / 180) continue;
+      ours += std::abs(std::remainder(turn(D, f) - turn(G, f), 2 * M_PI)), trunk += off, ++n;
+    }
+  }
+  ASSERT_GT(n, 100);
+  std::printf("  camel leg tops swinging in the truth (%d triangle-frames): turn error %.1f degrees against the "
+              "trunk's %.1f\n",
+              n, ours / n * 180 / M_PI, trunk / n * 180 / M_PI);
+  EXPECT_LT(ours, 0.9 * trunk);
 }
 
 // The viewer's sliders: new weights re-match without a new factor, a new beta is only a new right-hand

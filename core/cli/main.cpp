@@ -117,7 +117,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--root-scale", run.root_scale, "the root's translation scale (0: the characters' size ratio)")
       ->default_val(run.root_scale)
       ->check(CLI::Range(0.0, 100.0));
-  run_cmd->add_option("--transfer", run.transfer, "rotations (the paper's bone rotation copy)")
+  run_cmd
+      ->add_option("--transfer", run.transfer,
+                   "rotations (the paper's bone rotation copy) or feet (foot placement by inverse kinematics)")
       ->default_val(run.transfer)
       ->check(CLI::IsMember({"rotations", "feet"}));
   run_cmd->add_option("--matcher", run.matcher, "default, or paper")

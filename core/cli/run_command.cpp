@@ -62,8 +62,7 @@ int run_command(const RunArgs& args) {
   options.matcher = args.matcher;
   options.match.eta = args.eta, options.match.gamma = args.gamma;
   RunExport exports = parse_formats(args.formats);
-  if (args.transfer != "rotations")
-    throw InputError("--transfer " + args.transfer + ": not available yet (rotations is the only transfer built)");
+  options.transfer = args.transfer == "feet" ? Transfer::Feet : Transfer::Rotations;
   if (isatty(fileno(stderr)))
     exports.progress = [](const char* stage, int done, int total) {
       const int width = 30, filled = width * done / std::max(total, 1);

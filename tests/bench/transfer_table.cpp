@@ -52,7 +52,8 @@ cv::Mat flat(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, const cv::Sca
   cv::Mat m = canvas_for(V, o);
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
     cv::Point p[3];
-    for (int k = 0; k < 3; ++k) p[k] = cv::Point(static_cast<int>(V(F(f, k), 0) - o.x()), static_cast<int>(V(F(f, k), 1) - o.y()));
+    for (int k = 0; k < 3; ++k)
+      p[k] = cv::Point(static_cast<int>(V(F(f, k), 0) - o.x()), static_cast<int>(V(F(f, k), 1) - o.y()));
     cv::fillConvexPoly(m, p, 3, colour, cv::LINE_AA);
   }
   return m;
@@ -80,17 +81,17 @@ void sheet(const Retargeter& rt, const cv::Mat& texture, const Sequence* truth, 
   write_image(contact_sheet(all, {}, static_cast<int>(rows[0].size()), 220), path);
 }
 
-void row(const char* name, const Retargeter& rt, const Sequence* truth, const cv::Mat& texture) {
+void row(const std::string& name, const Retargeter& rt, const Sequence* truth, const cv::Mat& texture) {
   const auto start = std::chrono::steady_clock::now();
   const test::TransferScore s = test::score_transfer(rt, truth);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / s.frames;
   if (truth)
-    std::printf("%-28s %6d %7d %8.2f%% %7.3f %7.3f %7.2f %7.2f %5d %8.1f\n", name, s.frames, s.flipped, 100 * s.error,
-                s.iou, s.static_iou, s.feet_phase, s.feet_swing, s.feet, ms);
+    std::printf("%-34s %6d %7d %8.2f%% %7.3f %7.3f %7.2f %7.2f %5d %8.2f%% %8.1f\n", name.c_str(), s.frames, s.flipped,
+                100 * s.error, s.iou, s.static_iou, s.feet_phase, s.feet_swing, s.feet, 100 * s.feet_error, ms);
   else
-    std::printf("%-28s %6d %7d %9s %7s %7s %7.2f %7.2f %5d %8.1f\n", name, s.frames, s.flipped, "-", "-", "-",
-                s.feet_phase, s.feet_swing, s.feet, ms);
+    std::printf("%-34s %6d %7d %9s %7s %7s %7.2f %7.2f %5d %9s %8.1f\n", name.c_str(), s.frames, s.flipped, "-", "-",
+                "-", s.feet_phase, s.feet_swing, s.feet, "-", ms);
   if (const char* dir = std::getenv("RETARGET2D_ARTIFACTS")) {
     std::filesystem::create_directories(dir);
     sheet(rt, texture, truth, std::string(dir) + "/transfer-" + name + ".png");
@@ -100,16 +101,19 @@ void row(const char* name, const Retargeter& rt, const Sequence* truth, const cv
 } // namespace
 
 int main(int argc, char** argv) {
-  std::printf("%-28s %6s %7s %9s %7s %7s %7s %7s %5s %8s\n", "pair", "frames", "flipped", "error", "iou", "still",
-              "phase", "swing", "feet", "ms/frame");
+  std::printf("%-34s %6s %7s %9s %7s %7s %7s %7s %5s %9s %8s\n", "pair", "frames", "flipped", "error", "iou", "still",
+              "phase", "swing", "feet", "foot_err", "ms/frame");
   for (const char* gait : {"gallop", "walk"})
     for (const auto& [ref_animal, tgt_animal] : paper_pairs()) {
       const Motion ref = make_motion(ref_animal, gait), truth = make_motion(tgt_animal, gait);
       const Target t = target_of({truth.character.image, true}, tgt_animal);
-      const Retargeter rt(test::sequence_of(ref), t.character.mesh.mesh, t.character.skeleton, {}, nullptr,
-                          t.character.stems);
+      Retargeter rt(test::sequence_of(ref), t.character.mesh.mesh, t.character.skeleton, {}, nullptr,
+                    t.character.stems);
       const Sequence gt = test::sequence_of(truth);
-      row((ref_animal + "-" + gait + ">" + tgt_animal).c_str(), rt, &gt, t.image.bgra);
+      const std::string name = ref_animal + "-" + gait + "_to_" + tgt_animal;
+      row(name, rt, &gt, t.image.bgra);
+      rt.set_transfer(Transfer::Feet);
+      row(name + "(feet)", rt, &gt, t.image.bgra);
     }
   for (const char* animal : {"horse", "panther", "camel", "cat"})
     for (const char* gait : {"gallop", "walk"}) {
@@ -117,7 +121,7 @@ int main(int argc, char** argv) {
       const Target t = target_of({ref.character.image, true}, animal);
       const Sequence seq = test::sequence_of(ref);
       const Retargeter rt(seq, t.character.mesh.mesh, t.character.skeleton, {}, nullptr, t.character.stems);
-      row((std::string(animal) + "-" + gait + ">self").c_str(), rt, &seq, t.image.bgra);
+      row(std::string(animal) + "-" + gait + "_to_self", rt, &seq, t.image.bgra);
     }
   const auto data = argc > 1 ? std::optional<std::string>(argv[1]) : test::shared_data();
   if (!data) {
@@ -127,11 +131,13 @@ int main(int argc, char** argv) {
   const Sequence gallop = read_sequence(*data + "/motion/sumner_gallop_2d/horse");
   const MotionJoints joints = motion_joints(gallop);
   for (const auto& [name, path] :
-       {std::pair<std::string, std::string>{"sumner-horse>glid-deer", "/characters/glid/deer/image.png"},
-        {"sumner-horse>sumner-camel", "/motion/sumner_gallop_2d/camel/image.png"}}) {
+       {std::pair<std::string, std::string>{"sumner-horse_to_glid-deer", "/characters/glid/deer/image.png"},
+        {"sumner-horse_to_sumner-camel", "/motion/sumner_gallop_2d/camel/image.png"}}) {
     const Target t = target_of(read_image(*data + path), name);
-    const Retargeter rt(gallop, t.character.mesh.mesh, t.character.skeleton, {}, &joints, t.character.stems);
-    row(name.c_str(), rt, nullptr, t.image.bgra);
+    Retargeter rt(gallop, t.character.mesh.mesh, t.character.skeleton, {}, &joints, t.character.stems);
+    row(name, rt, nullptr, t.image.bgra);
+    rt.set_transfer(Transfer::Feet);
+    row(name + "(feet)", rt, nullptr, t.image.bgra);
   }
   return 0;
 }

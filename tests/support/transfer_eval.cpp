@@ -120,6 +120,9 @@ TransferScore score_transfer(const Retargeter& rt, const Sequence* truth) {
       s.error += (f.V - carried[static_cast<size_t>(t)]).rowwise().norm().mean() / height / s.frames;
       s.iou += silhouette_iou(f.V, F, truth->frames[static_cast<size_t>(t)], GF) / s.frames;
       s.static_iou += silhouette_iou(V0, F, truth->frames[static_cast<size_t>(t)], GF) / s.frames;
+      for (const auto& foot : feet)
+        s.feet_error += (f.V.row(foot.second) - carried[static_cast<size_t>(t)].row(foot.second)).norm() / height /
+                        static_cast<double>(s.frames * feet.size());
     }
     // Horizontal position relative to the body's mean (a gallop in place or moving alike).
     const double ref_mid = rt.reference().frames[static_cast<size_t>(t)].col(0).mean(), tgt_mid = f.V.col(0).mean();

@@ -33,6 +33,7 @@ struct TransferScore {
   double static_iou = 0; // the same for the target standing still in its base pose
   double feet_phase = 0; // mean correlation of matched feet's horizontal motion (target vs reference)
   double feet_swing = 0; // mean ratio of their horizontal ranges, target over reference, in body sizes
+  double feet_error = 0; // mean distance of the matched feet from the truth's, fraction of the height
   int feet = 0;          // matched feet it was measured on
 };
 TransferScore score_transfer(const Retargeter& retargeter, const Sequence* truth);

@@ -1,4 +1,5 @@
 #include "retarget2d/error.h"
+#include "retarget2d/matching/skeleton_graph.h"
 #include "retarget2d/motion/deformation_gradients.h"
 #include "retarget2d/synth/animals.h"
 #include "retarget2d/transfer/retargeter.h"
@@ -8,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -143,6 +145,49 @@ TEST(Retargeter, NewWeightsAndBetaAgreeWithAFreshRetargeter) {
     EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-6) << "frame " << t;
   }
   EXPECT_THROW(rt.frame(rt.frames()), std::out_of_range);
+}
+
+// Foot placement: onto its own drawing, each target foot lands closer to where the reference's foot is than
+// the rotation copy puts it (which turns the matched chords and lets the errors add up the leg). Measured
+// 2.9 against 3.2 % of the height; the rest is where the two skeletons put a foot's end node, which no
+// placement moves.
+TEST(Retargeter, FootPlacementPutsTheFeetWhereTheReferencesAre) {
+  const Pair p = pair("horse", "horse", "walk");
+  Retargeter rt = retargeter(p);
+  const Skeleton& R = rt.joints().corrected.skeleton;
+  const SkeletonGraph gr(R), gt(rt.transfer_skeleton());
+  const BodyPlan& plan = rt.match().target_plan;
+  Eigen::MatrixX2d V0;
+  Eigen::MatrixX3i F;
+  mesh_to_matrices(rt.target(), V0, F);
+  const double height = V0.col(1).maxCoeff() - V0.col(1).minCoeff();
+  // The target mesh's vertex at each matched foot, against the reference foot's track.
+  std::vector<std::pair<Eigen::Index, int>> feet;
+  for (const auto& pr : rt.match().pairs) {
+    const int t = gt.index.at(pr.target);
+    if (std::find(plan.front_feet.begin(), plan.front_feet.end(), t) == plan.front_feet.end() &&
+        std::find(plan.hind_feet.begin(), plan.hind_feet.end(), t) == plan.hind_feet.end())
+      continue;
+    const auto& node = rt.transfer_skeleton().nodes[static_cast<size_t>(t)];
+    Eigen::Index v = 0;
+    (V0.rowwise() - Eigen::RowVector2d(node.x, node.y)).rowwise().squaredNorm().minCoeff(&v);
+    feet.emplace_back(v, gr.index.at(pr.reference));
+  }
+  ASSERT_GE(feet.size(), 3u);
+  const auto foot_error = [&] {
+    double e = 0;
+    for (int f = 0; f < rt.frames(); ++f) {
+      const Eigen::MatrixX2d V = rt.frame(f).V;
+      for (const auto& [v, r] : feet) e += (V.row(v) - rt.joints().tracks[static_cast<size_t>(f)].row(r)).norm();
+    }
+    return e / static_cast<double>(feet.size() * static_cast<size_t>(rt.frames())) / height;
+  };
+  const double rotations = foot_error();
+  rt.set_transfer(Transfer::Feet);
+  const double placed = foot_error();
+  std::printf("  horse walk onto itself, feet from the reference's: rotations %.2f %%, feet %.2f %% of the height\n",
+              100 * rotations, 100 * placed);
+  EXPECT_LT(placed, 0.95 * rotations);
 }
 
 TEST(Retargeter, RefusesCharactersOfWildlyDifferentSizes) {

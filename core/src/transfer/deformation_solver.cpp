@@ -16,7 +16,14 @@ struct DeformationSolver::Factor {
 
 void deformation_precompute(const Eigen::MatrixX2d& V0, const Eigen::MatrixX3i& F, const Eigen::VectorXi& constrained,
                             double weight, DeformationSolver& s) {
+  deformation_precompute(V0, F, constrained, Eigen::VectorXd::Constant(constrained.size(), weight), s);
+}
+
+void deformation_precompute(const Eigen::MatrixX2d& V0, const Eigen::MatrixX3i& F, const Eigen::VectorXi& constrained,
+                            const Eigen::VectorXd& weights, DeformationSolver& s) {
   if (constrained.size() == 0) throw std::invalid_argument("deformation_precompute: no constrained vertex");
+  if (weights.size() != constrained.size())
+    throw std::invalid_argument("deformation_precompute: one weight per vertex");
   const Eigen::Index nv = V0.rows(), nf = F.rows();
   const Eigen::VectorXd area = signed_areas(V0, F).cwiseAbs();
   const Eigen::MatrixX4d inv = edge_matrix_inverses(V0, F);
@@ -37,8 +44,8 @@ void deformation_precompute(const Eigen::MatrixX2d& V0, const Eigen::MatrixX3i& 
   s.At.resize(nv, 2 * nf);
   s.At.setFromTriplets(t.begin(), t.end());
   Eigen::SparseMatrix<double> K = s.At * s.At.transpose();
-  s.weight = weight * area.sum();
-  for (Eigen::Index c = 0; c < constrained.size(); ++c) K.coeffRef(constrained(c), constrained(c)) += s.weight;
+  s.weight = weights * area.sum();
+  for (Eigen::Index c = 0; c < constrained.size(); ++c) K.coeffRef(constrained(c), constrained(c)) += s.weight(c);
   K.makeCompressed();
   s.factor = std::make_shared<DeformationSolver::Factor>();
   // Simplicial: a 2D mesh's factor is too sparse for supernodes to pay (measured: 9 against 26 ms a frame
@@ -63,7 +70,7 @@ Eigen::MatrixX2d deformation_solve(const DeformationSolver& s, const Eigen::Matr
         rhs(it.row(), 1) += it.value() * gy;
       }
     }
-  for (Eigen::Index c = 0; c < s.constrained.size(); ++c) rhs.row(s.constrained(c)) += s.weight * P.row(c);
+  for (Eigen::Index c = 0; c < s.constrained.size(); ++c) rhs.row(s.constrained(c)) += s.weight(c) * P.row(c);
   return s.factor->cholmod.solve(rhs);
 }
 

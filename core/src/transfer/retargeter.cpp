@@ -125,6 +125,26 @@ Retargeter::Retargeter(Sequence reference, Mesh target, Skeleton target_skeleton
   for (const auto& frame : reference_.frames) part_motion_.push_back(part_motions(RV, members, frame));
   mesh_to_matrices(target_, V0_, F_);
   inverses_ = edge_matrix_inverses(V0_, F_);
+  area_ = signed_areas(V0_, F_).cwiseAbs();
+  const FaceEdges edges = face_edges(target_);
+  {
+    std::vector<double> r;
+    for (const auto& b : target_skeleton_.bones)
+      for (Eigen::Index i = 0; i < b.radius.size(); ++i) r.push_back(b.radius(i));
+    double edge = 0;
+    for (Eigen::Index f = 0; f < F_.rows(); ++f)
+      for (int k = 0; k < 3; ++k) edge += (V0_.row(F_(f, k)) - V0_.row(F_(f, (k + 1) % 3))).norm() / (3.0 * F_.rows());
+    if (!r.empty() && edge > 0) {
+      std::nth_element(r.begin(), r.begin() + static_cast<long>(r.size() / 2), r.end());
+      // Face centroids one ring apart lie about two thirds of an edge apart.
+      smoothing_passes_ = static_cast<int>(std::lround(options_.smoothing * r[r.size() / 2] / (0.66 * edge)));
+    }
+  }
+  face_next_.assign(static_cast<size_t>(F_.rows()), {});
+  for (Eigen::Index e = 0; e < edges.faces.rows(); ++e) {
+    face_next_[static_cast<size_t>(edges.faces(e, 0))].push_back(edges.faces(e, 1));
+    face_next_[static_cast<size_t>(edges.faces(e, 1))].push_back(edges.faces(e, 0));
+  }
   const double ra = area(RV, RF), ta = area(V0_, F_);
   // Characters of wildly different sizes are a units mistake (one in pixels, one in metres), not a pair.
   if (!(ra > 0) || !(ta > 0) || std::sqrt(std::max(ra, ta) / std::min(ra, ta)) > 20)
@@ -138,13 +158,27 @@ Retargeter::Retargeter(Sequence reference, Mesh target, Skeleton target_skeleton
 
 void Retargeter::set_weights(double eta, double gamma) {
   options_.match.eta = eta, options_.match.gamma = gamma;
-  const Eigen::VectorXi before = root_vertices_;
   rematch();
-  if (root_vertices_.size() != before.size() || root_vertices_ != before) factorise();
+  factorise();
+}
+
+void Retargeter::set_transfer(Transfer transfer) {
+  options_.transfer = transfer;
+  factorise();
 }
 
 void Retargeter::factorise() {
-  deformation_precompute(V0_, F_, root_vertices_, options_.weight, solver_);
+  // Only a new constraint set needs a new factor.
+  std::vector<int> c(root_vertices_.data(), root_vertices_.data() + root_vertices_.size());
+  std::vector<double> w(c.size(), options_.weight);
+  if (options_.transfer == Transfer::Feet)
+    for (const Leg& leg : legs_)
+      for (const int v : leg.vertices) c.push_back(v), w.push_back(options_.foot_weight);
+  const Eigen::VectorXi constrained = Eigen::Map<const Eigen::VectorXi>(c.data(), static_cast<Eigen::Index>(c.size()));
+  if (solver_.factor && constrained.size() == constrained_.size() && constrained == constrained_) return;
+  constrained_ = constrained;
+  deformation_precompute(V0_, F_, constrained_,
+                         Eigen::Map<const Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(w.size())), solver_);
 }
 
 void Retargeter::rematch() {
@@ -257,6 +291,48 @@ void Retargeter::rematch() {
   chords_.resize(static_cast<Eigen::Index>(chord_list.size()), 2);
   for (size_t c = 0; c < chord_list.size(); ++c)
     chords_.row(static_cast<Eigen::Index>(c)) << chord_list[c].first, chord_list[c].second;
+  // The legs foot placement moves: each matched foot, its bones up to the trunk and the reference nodes
+  // matched to its two ends.
+  legs_.clear();
+  {
+    const BodyPlan& plan = tp;
+    std::vector<bool> on_trunk(static_cast<size_t>(nt), false);
+    for (const int n : plan.trunk) on_trunk[static_cast<size_t>(n)] = true;
+    std::vector<int> feet = plan.front_feet;
+    feet.insert(feet.end(), plan.hind_feet.begin(), plan.hind_feet.end());
+    std::vector<double> dist;
+    std::vector<int> prev;
+    for (const int foot : feet) {
+      Leg leg;
+      leg.foot = foot;
+      int n = foot;
+      double length = 0;
+      while (!on_trunk[static_cast<size_t>(n)] && in_bone[static_cast<size_t>(n)] >= 0) {
+        leg.bones.insert(leg.bones.begin(), in_bone[static_cast<size_t>(n)]);
+        length += (TB.row(n) - TB.row(oriented_(in_bone[static_cast<size_t>(n)], 0))).norm();
+        n = oriented_(in_bone[static_cast<size_t>(n)], 0);
+      }
+      leg.top = n;
+      leg.ref_foot = ref_of[static_cast<size_t>(foot)], leg.ref_top = ref_of[static_cast<size_t>(n)];
+      if (leg.bones.empty() || leg.ref_foot < 0 || leg.ref_top < 0 || leg.ref_foot == leg.ref_top) continue;
+      gr.paths(leg.ref_top, dist, prev);
+      const double ref_length = dist[static_cast<size_t>(leg.ref_foot)];
+      if (!std::isfinite(ref_length) || ref_length <= 0) continue;
+      leg.scale = length / ref_length;
+      // The foot's vertices: within half its thickness of the foot node (at least three).
+      const Eigen::RowVector2d at = TB.row(foot);
+      const double r = std::max(T.nodes[static_cast<size_t>(foot)].radius, 1e-9);
+      std::vector<std::pair<double, int>> near;
+      for (Eigen::Index v = 0; v < V0_.rows(); ++v) near.emplace_back((V0_.row(v) - at).norm(), static_cast<int>(v));
+      std::partial_sort(near.begin(), near.begin() + std::min<long>(3, static_cast<long>(near.size())), near.end());
+      std::vector<int> held;
+      for (size_t k = 0; k < near.size(); ++k)
+        if (k < 3 || near[k].first <= 0.5 * r) held.push_back(near[k].second);
+      leg.vertices = Eigen::Map<const Eigen::VectorXi>(held.data(), static_cast<Eigen::Index>(held.size()));
+      legs_.push_back(leg);
+    }
+  }
+
   // The target triangles: the bone nearest inside the shape, a triangle reached from the skeleton nearest
   // to nothing (cut off) following the root's first bone.
   const TriangleBones near = triangle_bones(V0_, F_, T);
@@ -360,13 +436,8 @@ void Retargeter::rematch() {
 void Retargeter::smooth_face_bones() {
   // Majority over each face and its edge neighbours, area-weighted, until nothing changes: removes the
   // specks a carried assignment leaves where parts meet, so neighbouring triangles do not pull apart.
-  const FaceEdges edges = face_edges(target_);
-  std::vector<std::vector<int>> next(static_cast<size_t>(F_.rows()));
-  for (Eigen::Index e = 0; e < edges.faces.rows(); ++e) {
-    next[static_cast<size_t>(edges.faces(e, 0))].push_back(edges.faces(e, 1));
-    next[static_cast<size_t>(edges.faces(e, 1))].push_back(edges.faces(e, 0));
-  }
-  const Eigen::VectorXd area = signed_areas(V0_, F_).cwiseAbs();
+  const auto& next = face_next_;
+  const Eigen::VectorXd& area = area_;
   for (int pass = 0; pass < 16; ++pass) {
     Eigen::VectorXi out = face_bone_;
     for (Eigen::Index f = 0; f < F_.rows(); ++f) {
@@ -394,36 +465,98 @@ RetargetFrame Retargeter::frame(int t) const {
   const Eigen::Vector2d root = root_target_ + root_scale_ * Q_ * (torso(root_reference_) - root_reference_);
 
   RetargetFrame out;
-  // Bone matrices down the tree, and the skeleton chained from the root.
-  std::vector<Eigen::Matrix2d> M(transfer_skeleton_.bones.size(), Eigen::Matrix2d::Identity());
-  std::vector<double> theta(transfer_skeleton_.bones.size(), root_theta);
-  out.nodes = TB;
-  out.nodes.row(root_node_) =
-      (root + rotation(root_theta) * (TB.row(root_node_).transpose() - root_target_)).transpose();
-  for (const int b : bone_order_) {
-    const int c = bone_chord_[static_cast<size_t>(b)], parent = bone_parent_[static_cast<size_t>(b)];
-    double alpha = 1;
-    if (c >= 0) {
-      theta[static_cast<size_t>(b)] = sigma * changes[static_cast<size_t>(c)].theta;
-      alpha = changes[static_cast<size_t>(c)].alpha;
-    } else if (parent >= 0) {
-      theta[static_cast<size_t>(b)] = theta[static_cast<size_t>(parent)];
+  // Bone matrices down the tree, and the skeleton chained from the root; `fixed` overrides a bone's turn
+  // (the legs' inverse kinematics), which bones without a chord of their own then inherit.
+  const size_t nb = transfer_skeleton_.bones.size();
+  std::vector<Eigen::Matrix2d> M(nb, Eigen::Matrix2d::Identity());
+  std::vector<double> theta(nb, root_theta), alpha(nb, 1.0);
+  const auto chain = [&](const std::map<int, double>& fixed) {
+    out.nodes = TB;
+    out.nodes.row(root_node_) =
+        (root + rotation(root_theta) * (TB.row(root_node_).transpose() - root_target_)).transpose();
+    for (const int b : bone_order_) {
+      const size_t k = static_cast<size_t>(b);
+      const int c = bone_chord_[k], parent = bone_parent_[k];
+      if (fixed.count(b)) {
+        theta[k] = fixed.at(b);
+      } else if (c >= 0) {
+        theta[k] = sigma * changes[static_cast<size_t>(c)].theta;
+        alpha[k] = changes[static_cast<size_t>(c)].alpha;
+      } else if (parent >= 0) {
+        theta[k] = theta[static_cast<size_t>(parent)];
+      }
+      const int u = oriented_(b, 0), v = oriented_(b, 1);
+      const Eigen::Vector2d d = (TB.row(v) - TB.row(u)).transpose();
+      M[k] = bone_matrix(theta[k], alpha[k], across_scale(options_.beta, alpha[k]), d);
+      out.nodes.row(v) = out.nodes.row(u) + (M[k] * d).transpose();
     }
-    const int u = oriented_(b, 0), v = oriented_(b, 1);
-    const Eigen::Vector2d d = (TB.row(v) - TB.row(u)).transpose();
-    M[static_cast<size_t>(b)] =
-        bone_matrix(theta[static_cast<size_t>(b)], alpha, across_scale(options_.beta, alpha), d);
-    out.nodes.row(v) = out.nodes.row(u) + (M[static_cast<size_t>(b)] * d).transpose();
+  };
+  chain({});
+  if (options_.transfer == Transfer::Feet && !legs_.empty()) {
+    // Foot placement: each foot goes where its reference foot is relative to the hip (or withers), in the
+    // torso's frame, the path scaled by the ratio of the legs' lengths; the leg's bones reach it by cyclic
+    // coordinate descent from the rotation copy's pose.
+    const Eigen::MatrixX2d& track = joints_.tracks[ft];
+    std::map<int, double> fixed;
+    for (const Leg& leg : legs_) {
+      const Eigen::Vector2d moved =
+          torso.R.transpose() * (track.row(leg.ref_foot) - track.row(leg.ref_top)).transpose();
+      const Eigen::Vector2d rest = (RB.row(leg.ref_foot) - RB.row(leg.ref_top)).transpose();
+      // The hip (or withers) where the torso's rigid motion puts it: the body the foot is placed against.
+      const Eigen::Vector2d hip = root + rotation(root_theta) * (TB.row(leg.top).transpose() - root_target_);
+      const Eigen::Vector2d goal =
+          hip + rotation(root_theta) * ((TB.row(leg.foot) - TB.row(leg.top)).transpose() + leg.scale * Q_ * (moved - rest));
+      std::vector<Eigen::Vector2d> p{out.nodes.row(leg.top).transpose()};
+      for (const int b : leg.bones) p.push_back(out.nodes.row(oriented_(b, 1)).transpose());
+      for (int iteration = 0; iteration < 16; ++iteration)
+        for (size_t j = p.size() - (p.size() > 2 ? 2 : 1); j-- > 0;) {
+          const Eigen::Vector2d a = p.back() - p[j], b = goal - p[j];
+          if (a.norm() < 1e-9 || b.norm() < 1e-9) continue;
+          const Eigen::Matrix2d turn = rotation(std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b)));
+          for (size_t k = j + 1; k < p.size(); ++k) p[k] = p[j] + turn * (p[k] - p[j]);
+        }
+      for (size_t j = 0; j < leg.bones.size(); ++j) {
+        const int b = leg.bones[j];
+        const Eigen::Vector2d d0 = (TB.row(oriented_(b, 1)) - TB.row(oriented_(b, 0))).transpose(),
+                              d1 = p[j + 1] - p[j];
+        fixed[b] = std::atan2(d0.x() * d1.y() - d0.y() * d1.x(), d0.dot(d1));
+        const double limit = options_.ik_limit * kPi / 180;
+        fixed[b] =
+            theta[static_cast<size_t>(b)] + std::clamp(wrap(fixed[b] - theta[static_cast<size_t>(b)]), -limit, limit);
+      }
+    }
+    chain(fixed);
   }
   Eigen::MatrixX4d G(F_.rows(), 4);
   for (Eigen::Index f = 0; f < F_.rows(); ++f) {
     const Eigen::Matrix2d& m = M[static_cast<size_t>(face_bone_(f))];
     G.row(f) << m(0, 0), m(0, 1), m(1, 0), m(1, 1);
   }
-  Eigen::MatrixX2d P(root_vertices_.size(), 2);
+  // Bone matrices blended across joints (area-weighted means over neighbouring faces): triangles where two
+  // bones meet, or at a slit's end, do not take both turns at once.
+  for (int pass = 0; pass < smoothing_passes_; ++pass) {
+    Eigen::MatrixX4d S = G;
+    for (Eigen::Index f = 0; f < F_.rows(); ++f) {
+      double w = area_(f);
+      S.row(f) = area_(f) * G.row(f);
+      for (const int g : face_next_[static_cast<size_t>(f)]) S.row(f) += area_(g) * G.row(g), w += area_(g);
+      S.row(f) /= w;
+    }
+    G = S;
+  }
+  Eigen::MatrixX2d P(constrained_.size(), 2);
   const Eigen::Matrix2d Rr = rotation(root_theta);
   for (Eigen::Index k = 0; k < root_vertices_.size(); ++k)
     P.row(k) = (root + Rr * (V0_.row(root_vertices_(k)).transpose() - root_target_)).transpose();
+  if (options_.transfer == Transfer::Feet) {
+    // Each foot's vertices follow its placed node, turned as the leg's last bone.
+    Eigen::Index k = root_vertices_.size();
+    for (const Leg& leg : legs_)
+      for (const int v : leg.vertices)
+        P.row(k++) = out.nodes.row(leg.foot) + (rotation(theta[static_cast<size_t>(leg.bones.back())]) *
+                                                (V0_.row(v) - TB.row(leg.foot)).transpose())
+                                                   .transpose();
+  }
 
   const auto start = std::chrono::steady_clock::now();
   out.V = deformation_solve(solver_, G, P);

@@ -6,6 +6,8 @@
 #include "retarget2d/skeleton/skeleton_from_mask.h"
 #include "retarget2d/transfer/leg_slits.h"
 
+#include <opencv2/imgproc.hpp>
+
 namespace retarget2d {
 
 TargetCharacter target_from_image(const Image& image, const std::string& name, const TargetOptions& o) {
@@ -23,6 +25,14 @@ TargetCharacter target_from_image(const Image& image, const std::string& name, c
     if (out.slit_pixels > 0) {
       cut.mask = whole.mask.clone();
       cut.mask.setTo(0, slits.mask);
+      // A slit running close along the outline can cut off a sliver: keep the body's piece only (4-connected,
+      // as the outline tracing sees pieces).
+      cv::Mat labels, stats, centroids;
+      const int n = cv::connectedComponentsWithStats(cut.mask, labels, stats, centroids, 4, CV_32S);
+      int best = 1;
+      for (int i = 2; i < n; ++i)
+        if (stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA)) best = i;
+      cut.mask = labels == best;
     }
     out.mesh = mesh_from_foreground(cut, image.bgra.cols, image.bgra.rows, options);
     out.skeleton = first;

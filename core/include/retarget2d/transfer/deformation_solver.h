@@ -15,7 +15,7 @@ namespace retarget2d {
 // triangular solves for both coordinates at once.
 //
 // What invalidates the cached factor: a new target mesh (V0, F), a new set of constrained vertices or a new
-// weight w. Not a new frame: new gradients G or new constraint positions P are only a new right-hand side
+// weights. Not a new frame: new gradients G or new constraint positions P are only a new right-hand side
 // (so neither are new eta, gamma or beta, which change G).
 struct DeformationSolver {
   struct Factor; // CHOLMOD's, kept out of this header
@@ -23,7 +23,7 @@ struct DeformationSolver {
   Eigen::SparseMatrix<double> At; // #V by 2#F: the gradient operator scaled by sqrt(area), transposed
   Eigen::VectorXd root_area;      // #F sqrt(area) of each face, for the right-hand side
   Eigen::VectorXi constrained;    // #C constrained vertex indices
-  double weight = 0;
+  Eigen::VectorXd weight;         // #C their weights, times the mesh's area
   Eigen::Index vertices = 0, faces = 0;
 };
 
@@ -35,6 +35,9 @@ struct DeformationSolver {
 // Throws std::invalid_argument when the system cannot be factorised (no constraint, a degenerate face).
 void deformation_precompute(const Eigen::MatrixX2d& V0, const Eigen::MatrixX3i& F, const Eigen::VectorXi& constrained,
                             double weight, DeformationSolver& solver);
+// The same with one weight per constrained vertex (#C).
+void deformation_precompute(const Eigen::MatrixX2d& V0, const Eigen::MatrixX3i& F, const Eigen::VectorXi& constrained,
+                            const Eigen::VectorXd& weights, DeformationSolver& solver);
 
 // One frame: the positions for target gradients G and constraint positions P.
 //   G  #F by 4 row-major 2 by 2 matrices (a, b, c, d for [a b; c d])

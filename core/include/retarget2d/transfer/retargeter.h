@@ -9,10 +9,14 @@
 #include "retarget2d/transfer/triangle_bones.h"
 
 #include <Eigen/Core>
+#include <map>
 #include <string>
 #include <vector>
 
 namespace retarget2d {
+
+// How the legs move (method 4): the paper's rotation copy, or foot placement.
+enum class Transfer { Rotations, Feet };
 
 struct RetargetOptions {
   MatchOptions match;              // eta, gamma and pairs given by hand
@@ -25,12 +29,24 @@ struct RetargetOptions {
   // left free by the gradients, so a small weight pins it without fighting them (firm constraints at
   // every node fold triangles at the joints).
   double weight = 1e-3;
+  // Foot placement's constraint weight at the feet (same units): firm enough that the feet land, soft
+  // enough that the legs' gradients still shape them.
+  double foot_weight = 0.05;
   // Carry the reference's near-rigid parts onto the target through the matched skeleton, so a target
   // triangle follows the bone of the reference part it corresponds to rather than its nearest bone. Off by
   // default: measured on the project's pairs (transfer_table) it loses 0.1 to 0.4 % of vertex error and
   // 0.01 to 0.03 IoU against the nearest bone inside the shape, which already gives the leg tops inside the
   // body to their legs.
   bool carry_parts = false;
+  // Rotations: every bone turns as its matched reference bone. Feet: the legs instead reach, by inverse
+  // kinematics on their own bones, where the matched reference feet are relative to the hip or withers
+  // (in the torso's frame, the path scaled by the ratio of leg lengths); the rest as Rotations.
+  Transfer transfer = Transfer::Rotations;
+  // Foot placement bends each leg bone at most this far (degrees) from the rotation copy: it corrects the
+  // copy, it does not replace it (unbounded, knees and paws folded).
+  double ik_limit = 15;
+  // How far each triangle's bone matrix is blended with its neighbours', in median bone half-thicknesses.
+  double smoothing = 0.5;
 };
 
 // One retargeted frame.
@@ -72,6 +88,9 @@ public:
   void set_weights(double eta, double gamma);
   // A new cross-bone scale: only the per-frame right-hand side changes.
   void set_beta(const Beta& beta) { options_.beta = beta; }
+  // Rotation copy or foot placement: foot placement adds constraints at the feet, so switching refactorises
+  // once (a new constraint set); frames stay a right-hand side each.
+  void set_transfer(Transfer transfer);
 
   const Sequence& reference() const { return reference_; }
   const MotionJoints& joints() const { return joints_; }
@@ -109,12 +128,23 @@ private:
   Eigen::MatrixX2i oriented_;
   std::vector<int> bone_chord_, bone_parent_, bone_order_;
   Eigen::MatrixX2i chords_; // #chords by 2 reference node indices
+  struct Leg {
+    std::vector<int> bones; // from the trunk down to the foot
+    int top = 0, foot = 0;  // target node indices
+    int ref_top = 0, ref_foot = 0;
+    double scale = 1;         // target leg length over the reference's
+    Eigen::VectorXi vertices; // the foot's, held by foot placement's constraints
+  };
+  std::vector<Leg> legs_;
   Eigen::VectorXi face_bone_;
   int root_node_ = 0, torso_part_ = 0;
   Eigen::Vector2d root_target_ = Eigen::Vector2d::Zero(), root_reference_ = Eigen::Vector2d::Zero();
-  Eigen::VectorXi root_vertices_;
+  Eigen::VectorXi root_vertices_, constrained_; // constrained_: the root's, then (feet) every leg's
   DeformationSolver solver_;
-  Eigen::MatrixX4d inverses_; // target base edge-matrix inverses, for the energy and flips
+  Eigen::MatrixX4d inverses_;               // target base edge-matrix inverses, for the energy and flips
+  Eigen::VectorXd area_;                    // #F target face areas
+  int smoothing_passes_ = 0;                // rings of neighbours that `smoothing` reaches at this mesh's density
+  std::vector<std::vector<int>> face_next_; // per target face, the faces sharing an edge with it
 };
 
 } // namespace retarget2d

@@ -16,6 +16,7 @@ target_link_libraries(match_table PRIVATE retarget2d_test_support nlohmann_json:
 
 add_executable(bench_transfer bench_transfer.cpp)
 target_link_libraries(bench_transfer PRIVATE retarget2d_test_support retarget2d_warnings)
+target_compile_definitions(bench_transfer PRIVATE RETARGET2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Not a benchmark: the transfer table (README), each pair against the target's own ground-truth motion.
 add_executable(transfer_table transfer_table.cpp)

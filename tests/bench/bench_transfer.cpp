@@ -2,7 +2,14 @@
 // 10k, 100k and 1M triangles, per-face target rotations that change every frame, three soft constraints.
 // Goals: the cached frame at least 15 times faster than refactorising at 10k; 100k in 8 ms or less.
 //   bench_transfer
+// Then the whole Retargeter::frame on a real target mesh of 2k, 10k and 100k triangles.
+#include "retarget2d/image/read_image.h"
+#include "retarget2d/io/sequence_io.h"
 #include "retarget2d/transfer/deformation_solver.h"
+#include "retarget2d/transfer/retargeter.h"
+#include "retarget2d/transfer/target_from_image.h"
+
+#include <string>
 
 #include <chrono>
 #include <cmath>
@@ -76,5 +83,28 @@ int main() {
     std::printf("%10ld %12.3f %12.2f %14.2f %8.1f   %s\n", static_cast<long>(F.rows()), factor, per, base, base / per,
                 goal);
     if (!std::isfinite(check)) return 1;
+  }
+
+  // The whole frame the viewer asks for while it plays: bone changes, the per-triangle matrices (blended),
+  // the right-hand side, the solve and the flip count; the project's horse gallop onto the camel drawing.
+  std::printf("\n%10s %12s %12s   %s\n", "triangles", "prepare_s", "frame_ms",
+              "(Retargeter::frame, horse gallop onto the camel)");
+  const std::string data = RETARGET2D_SOURCE_DIR "/data";
+  const Sequence gallop = read_sequence(data + "/motions/horse-gallop");
+  const MotionJoints joints = motion_joints(gallop);
+  const Image camel = read_image(data + "/characters/camel/image.png");
+  for (const int triangles : {2000, 10000, 100000}) {
+    TargetOptions o;
+    o.triangles = triangles;
+    auto t0 = Clock::now();
+    const TargetCharacter target = target_from_image(camel, "camel", o);
+    const Retargeter rt(gallop, target.mesh.mesh, target.skeleton, {}, &joints, target.stems);
+    const double prepare = seconds(t0);
+    t0 = Clock::now();
+    int flipped = 0;
+    for (int t = 0; t < rt.frames(); ++t) flipped += rt.frame(t).flipped;
+    const double per = 1000 * seconds(t0) / rt.frames();
+    std::printf("%10ld %12.2f %12.2f   %d flipped\n", static_cast<long>(target.mesh.mesh.n_faces()), prepare, per,
+                flipped);
   }
 }

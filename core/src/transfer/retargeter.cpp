@@ -419,6 +419,7 @@ void Retargeter::rematch() {
     }
   }
   smooth_face_bones();
+  blend_weights();
 
   // The root's vertices: within the trunk's half-thickness of the root (at least three).
   const double r0 = std::max(T.nodes[static_cast<size_t>(root_node_)].radius, 1e-9);
@@ -450,6 +451,27 @@ void Retargeter::smooth_face_bones() {
     }
     if (out == face_bone_) break;
     face_bone_ = out;
+  }
+}
+
+void Retargeter::blend_weights() {
+  // One-hot bone weights averaged over each face and its neighbours (area-weighted), `smoothing_passes_`
+  // times: a sparse #F by #bones matrix, so a frame's blend is one sparse product whatever the reach.
+  std::vector<Eigen::Triplet<double>> t;
+  for (Eigen::Index f = 0; f < F_.rows(); ++f) {
+    t.emplace_back(f, f, area_(f));
+    for (const int g : face_next_[static_cast<size_t>(f)]) t.emplace_back(f, g, area_(g));
+  }
+  Eigen::SparseMatrix<double, Eigen::RowMajor> A(F_.rows(), F_.rows());
+  A.setFromTriplets(t.begin(), t.end());
+  const Eigen::VectorXd norm = A * Eigen::VectorXd::Ones(F_.rows());
+  A = norm.cwiseInverse().asDiagonal() * A;
+  t.clear();
+  for (Eigen::Index f = 0; f < F_.rows(); ++f) t.emplace_back(f, face_bone_(f), 1.0);
+  blend_.resize(F_.rows(), static_cast<Eigen::Index>(transfer_skeleton_.bones.size()));
+  blend_.setFromTriplets(t.begin(), t.end());
+  for (int pass = 0; pass < smoothing_passes_; ++pass) {
+    blend_ = (A * blend_).pruned(1e-4);
   }
 }
 
@@ -504,8 +526,8 @@ RetargetFrame Retargeter::frame(int t) const {
       const Eigen::Vector2d rest = (RB.row(leg.ref_foot) - RB.row(leg.ref_top)).transpose();
       // The hip (or withers) where the torso's rigid motion puts it: the body the foot is placed against.
       const Eigen::Vector2d hip = root + rotation(root_theta) * (TB.row(leg.top).transpose() - root_target_);
-      const Eigen::Vector2d goal =
-          hip + rotation(root_theta) * ((TB.row(leg.foot) - TB.row(leg.top)).transpose() + leg.scale * Q_ * (moved - rest));
+      const Eigen::Vector2d goal = hip + rotation(root_theta) * ((TB.row(leg.foot) - TB.row(leg.top)).transpose() +
+                                                                 leg.scale * Q_ * (moved - rest));
       std::vector<Eigen::Vector2d> p{out.nodes.row(leg.top).transpose()};
       for (const int b : leg.bones) p.push_back(out.nodes.row(oriented_(b, 1)).transpose());
       for (int iteration = 0; iteration < 16; ++iteration)
@@ -527,23 +549,11 @@ RetargetFrame Retargeter::frame(int t) const {
     }
     chain(fixed);
   }
-  Eigen::MatrixX4d G(F_.rows(), 4);
-  for (Eigen::Index f = 0; f < F_.rows(); ++f) {
-    const Eigen::Matrix2d& m = M[static_cast<size_t>(face_bone_(f))];
-    G.row(f) << m(0, 0), m(0, 1), m(1, 0), m(1, 1);
-  }
-  // Bone matrices blended across joints (area-weighted means over neighbouring faces): triangles where two
-  // bones meet, or at a slit's end, do not take both turns at once.
-  for (int pass = 0; pass < smoothing_passes_; ++pass) {
-    Eigen::MatrixX4d S = G;
-    for (Eigen::Index f = 0; f < F_.rows(); ++f) {
-      double w = area_(f);
-      S.row(f) = area_(f) * G.row(f);
-      for (const int g : face_next_[static_cast<size_t>(f)]) S.row(f) += area_(g) * G.row(g), w += area_(g);
-      S.row(f) /= w;
-    }
-    G = S;
-  }
+  // Each triangle's matrix: its bones' matrices by the blend weights (blend_weights).
+  Eigen::MatrixX4d bones(static_cast<Eigen::Index>(nb), 4);
+  for (size_t k = 0; k < nb; ++k)
+    bones.row(static_cast<Eigen::Index>(k)) << M[k](0, 0), M[k](0, 1), M[k](1, 0), M[k](1, 1);
+  const Eigen::MatrixX4d G = blend_ * bones;
   Eigen::MatrixX2d P(constrained_.size(), 2);
   const Eigen::Matrix2d Rr = rotation(root_theta);
   for (Eigen::Index k = 0; k < root_vertices_.size(); ++k)

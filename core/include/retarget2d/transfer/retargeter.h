@@ -9,6 +9,7 @@
 #include "retarget2d/transfer/triangle_bones.h"
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 #include <map>
 #include <string>
 #include <vector>
@@ -109,6 +110,7 @@ private:
   void rematch();   // match, chords, orientation, assignment, root
   void factorise(); // the solver for the current root vertices
   void smooth_face_bones();
+  void blend_weights();
 
   Sequence reference_;
   MotionJoints joints_;
@@ -145,6 +147,7 @@ private:
   Eigen::VectorXd area_;                    // #F target face areas
   int smoothing_passes_ = 0;                // rings of neighbours that `smoothing` reaches at this mesh's density
   std::vector<std::vector<int>> face_next_; // per target face, the faces sharing an edge with it
+  Eigen::SparseMatrix<double, Eigen::RowMajor> blend_; // #F by #bones: each face's bone weights
 };
 
 } // namespace retarget2d

@@ -6,13 +6,19 @@
 #include "retarget2d/io/sequence_io.h"
 #include "retarget2d/io/text_file.h"
 #include "retarget2d/io/video_io.h"
+#include "retarget2d/mesh/mesh_mask.h"
+#include "retarget2d/render/contact_sheet.h"
+#include "retarget2d/render/match_overlay.h"
 #include "retarget2d/render/render_textured.h"
+
+#include <opencv2/imgproc.hpp>
 
 #include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <random>
 
 namespace retarget2d {
@@ -42,6 +48,38 @@ struct TempDir {
     if (!path.empty()) fs::remove_all(path, ec);
   }
 };
+
+// The target drawn for one frame: first an underlay of every triangle grown by `grow` pixels about its
+// centroid (texture and canvas alike, so each keeps its own affine map), then the mesh itself over it:
+// slits that open only a little between overlapping legs show the legs' colours, not the background.
+cv::Mat render_frame(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eigen::MatrixX2d& V,
+                     const Eigen::MatrixX3i& F, cv::Size canvas, double grow) {
+  Eigen::MatrixX2d T3(3 * F.rows(), 2), V3(3 * F.rows(), 2);
+  Eigen::MatrixX3i F3(F.rows(), 3);
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    const Eigen::RowVector2d c = (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2))) / 3.0;
+    const Eigen::RowVector2d tc = (T.row(F(f, 0)) + T.row(F(f, 1)) + T.row(F(f, 2))) / 3.0;
+    double reach = std::numeric_limits<double>::infinity(); // centroid to the nearest vertex
+    for (int k = 0; k < 3; ++k) reach = std::min(reach, (V.row(F(f, k)) - c).norm());
+    const double scale = reach > 1e-9 ? 1 + grow / reach : 1;
+    for (int k = 0; k < 3; ++k) {
+      V3.row(3 * f + k) = c + scale * (V.row(F(f, k)) - c);
+      T3.row(3 * f + k) = tc + scale * (T.row(F(f, k)) - tc);
+      F3(f, k) = static_cast<int>(3 * f + k);
+    }
+  }
+  cv::Mat out = render_textured(texture, T3, V3, F3, canvas);
+  const cv::Mat top = render_textured(texture, T, V, F, canvas);
+  for (int y = 0; y < out.rows; ++y)
+    for (int x = 0; x < out.cols; ++x) {
+      const cv::Vec4b a = top.at<cv::Vec4b>(y, x);
+      cv::Vec4b& b = out.at<cv::Vec4b>(y, x);
+      const int alpha = a[3];
+      for (int k = 0; k < 3; ++k) b[k] = static_cast<uchar>((a[k] * alpha + b[k] * (255 - alpha)) / 255);
+      b[3] = static_cast<uchar>(alpha + b[3] * (255 - alpha) / 255);
+    }
+  return out;
+}
 
 } // namespace
 
@@ -99,6 +137,12 @@ RunReport write_run(const Retargeter& rt, const cv::Mat& texture, const std::str
       hi = hi.cwiseMax(f.V.colwise().maxCoeff().transpose());
     }
     const double margin = 0.02 * (hi - lo).maxCoeff();
+    double area = 0;
+    for (Eigen::Index f = 0; f < F.rows(); ++f) {
+      const Eigen::Vector2d a = (V0.row(F(f, 1)) - V0.row(F(f, 0))).transpose(),
+                            b = (V0.row(F(f, 2)) - V0.row(F(f, 0))).transpose();
+      area += 0.5 * std::abs(a.x() * b.y() - a.y() * b.x());
+    }
     lo.array() -= margin, hi.array() += margin;
     // Even sides: video encoders want them.
     const cv::Size canvas(2 * static_cast<int>(std::ceil((hi.x() - lo.x()) / 2)),
@@ -106,15 +150,53 @@ RunReport write_run(const Retargeter& rt, const cv::Mat& texture, const std::str
     if (options.png) fs::create_directory(tmp.path / "frames");
     for (int t = 0; t < n; ++t) {
       const Eigen::MatrixX2d V = frames[static_cast<size_t>(t)].V.rowwise() - lo.transpose();
-      cv::Mat image = render_textured(texture, V0, V, F, canvas);
+      cv::Mat image = render_frame(texture, V0, V, F, canvas, options.grow);
+      // Slits closed again in this frame show as pinholes: paint them (up to 1 % of the character's area).
+      fill_small_holes(image, 0.01 * area);
       if (options.png) {
         char name[32];
         std::snprintf(name, sizeof name, "frame_%04d.png", t + 1);
         write_image(image, (tmp.path / "frames" / name).string());
       }
-      if (options.mp4 || options.gif) images.push_back(std::move(image));
+      images.push_back(std::move(image)); // for the videos and the sheet
       progress("render", t + 1);
     }
+  }
+  if (options.png) {
+    // What a person looks at first: the match, and eight frames of the reference over the target.
+    cv::Mat ref_picture;
+    cv::cvtColor(mesh_mask(rt.reference().base), ref_picture, cv::COLOR_GRAY2BGRA);
+    write_image(match_overlay(ref_picture, rt.joints().corrected.skeleton, texture, rt.target_skeleton(), rt.match()),
+                (tmp.path / "match.png").string());
+    Eigen::MatrixX2d RV;
+    Eigen::MatrixX3i RF;
+    mesh_to_matrices(rt.reference().base, RV, RF);
+    Eigen::RowVector2d lo = RV.colwise().minCoeff(), hi = RV.colwise().maxCoeff();
+    for (const auto& f : rt.reference().frames)
+      lo = lo.cwiseMin(f.colwise().minCoeff()), hi = hi.cwiseMax(f.colwise().maxCoeff());
+    std::vector<cv::Mat> cells;
+    std::vector<std::string> captions;
+    const int step = std::max(1, n / 8);
+    for (int t = 0; t < n; t += step) {
+      cv::Mat cell(static_cast<int>(hi.y() - lo.y()) + 2, static_cast<int>(hi.x() - lo.x()) + 2, CV_8UC4,
+                   cv::Scalar(0, 0, 0, 0));
+      const Eigen::MatrixX2d& R = rt.reference().frames[static_cast<size_t>(t)];
+      for (Eigen::Index f = 0; f < RF.rows(); ++f) {
+        cv::Point p[3];
+        for (int k = 0; k < 3; ++k)
+          p[k] = cv::Point(static_cast<int>(R(RF(f, k), 0) - lo.x()), static_cast<int>(R(RF(f, k), 1) - lo.y()));
+        cv::fillConvexPoly(cell, p, 3, cv::Scalar(120, 120, 120, 255), cv::LINE_AA);
+      }
+      cells.push_back(cell);
+      captions.push_back("reference " + std::to_string(t + 1));
+    }
+    const size_t columns = cells.size();
+    for (int t = 0; t < n; t += step) {
+      cells.push_back(images.empty() ? cv::Mat() : images[static_cast<size_t>(t)]);
+      captions.push_back("target " + std::to_string(t + 1));
+    }
+    if (!images.empty())
+      write_image(contact_sheet(cells, captions, static_cast<int>(columns), 240), (tmp.path / "sheet.png").string());
   }
   if (options.mp4) write_mp4(images, (tmp.path / "animation.mp4").string(), options.fps);
   if (options.gif) write_gif(images, (tmp.path / "animation.gif").string(), options.fps);

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 namespace retarget2d {
 namespace {
@@ -59,6 +60,49 @@ cv::Mat render_textured(const cv::Mat& texture, const Eigen::MatrixX2d& T, const
       }
   }
   return out;
+}
+
+void fill_small_holes(cv::Mat& bgra, double max_area) {
+  std::vector<cv::Mat> channels;
+  cv::split(bgra, channels);
+  const cv::Mat empty = channels[3] < 128;
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(empty, labels, stats, centroids, 4, CV_32S);
+  cv::Mat holes = cv::Mat::zeros(bgra.size(), CV_8U);
+  for (int i = 1; i < n; ++i) {
+    const int x = stats.at<int>(i, cv::CC_STAT_LEFT), y = stats.at<int>(i, cv::CC_STAT_TOP);
+    const int w = stats.at<int>(i, cv::CC_STAT_WIDTH), h = stats.at<int>(i, cv::CC_STAT_HEIGHT);
+    const bool border = x == 0 || y == 0 || x + w == bgra.cols || y + h == bgra.rows;
+    if (!border && stats.at<int>(i, cv::CC_STAT_AREA) <= max_area) holes |= labels == i;
+  }
+  if (cv::countNonZero(holes) == 0) return;
+  // Grow inwards from the rim: each pass gives the hole pixels touching painted ones their painted
+  // neighbours' mean colour.
+  std::vector<cv::Point> left;
+  cv::findNonZero(holes, left);
+  while (!left.empty()) {
+    std::vector<std::pair<cv::Point, cv::Vec4b>> painted;
+    std::vector<cv::Point> still;
+    for (const cv::Point& p : left) {
+      cv::Vec4i sum(0, 0, 0, 0);
+      int count = 0;
+      for (const cv::Point d : {cv::Point(1, 0), cv::Point(-1, 0), cv::Point(0, 1), cv::Point(0, -1)}) {
+        const cv::Point q = p + d;
+        if (q.x < 0 || q.y < 0 || q.x >= bgra.cols || q.y >= bgra.rows || holes.at<uchar>(q)) continue;
+        const cv::Vec4b c = bgra.at<cv::Vec4b>(q);
+        sum += cv::Vec4i(c[0], c[1], c[2], c[3]), ++count;
+      }
+      if (count == 0) {
+        still.push_back(p);
+        continue;
+      }
+      painted.emplace_back(p, cv::Vec4b(static_cast<uchar>(sum[0] / count), static_cast<uchar>(sum[1] / count),
+                                        static_cast<uchar>(sum[2] / count), 255));
+    }
+    if (painted.empty()) break;
+    for (const auto& [p, c] : painted) bgra.at<cv::Vec4b>(p) = c, holes.at<uchar>(p) = 0;
+    left.swap(still);
+  }
 }
 
 } // namespace retarget2d

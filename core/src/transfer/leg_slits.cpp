@@ -6,12 +6,89 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <queue>
 #include <set>
 
 namespace retarget2d {
 
-LegSlits leg_slits(const cv::Mat& mask, const Skeleton& s, const BodyPlan& plan) {
+namespace {
+
+// The slit's way from the notch to its end through a drawing: where the near leg is drawn over the far
+// one, its outline stroke separates them, so the cut follows the darkest way (the least-cost path, darkness
+// relative to the corridor's own range) within a corridor of one leg thickness around the stem. On a flat
+// silhouette every way costs the same per pixel and the path is the stem's straightest.
+std::vector<cv::Point> along_strokes(const cv::Mat& mask, const cv::Mat& picture, const std::vector<cv::Point>& stem,
+                                     double r) {
+  cv::Mat corridor = cv::Mat::zeros(mask.size(), CV_8U);
+  cv::polylines(corridor, stem, false, cv::Scalar(255), std::max(3, static_cast<int>(std::lround(2 * r))), cv::LINE_8);
+  cv::Mat inner;
+  cv::erode(mask, inner, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
+  corridor &= inner;
+  cv::Mat grey;
+  cv::cvtColor(picture, grey, cv::COLOR_BGRA2GRAY);
+  double lo = 255, hi = 0;
+  cv::minMaxLoc(grey, &lo, &hi, nullptr, nullptr, corridor);
+  // The path starts at the first corridor pixel up from the notch and ends at the stem's end.
+  cv::Point start(-1, -1);
+  for (size_t k = 1; k < stem.size() && start.x < 0; ++k) {
+    const cv::Point a = stem[k - 1], b = stem[k];
+    const int steps = std::max(std::abs(b.x - a.x), std::abs(b.y - a.y)) + 1;
+    for (int i = 0; i <= steps && start.x < 0; ++i) {
+      const cv::Point q(a.x + (b.x - a.x) * i / steps, a.y + (b.y - a.y) * i / steps);
+      if (q.x >= 0 && q.y >= 0 && q.x < mask.cols && q.y < mask.rows && corridor.at<uchar>(q)) start = q;
+    }
+  }
+  const cv::Point goal = stem.back();
+  if (start.x < 0 || goal.x < 0 || goal.y < 0 || goal.x >= mask.cols || goal.y >= mask.rows ||
+      !corridor.at<uchar>(goal))
+    return stem;
+  const double range = std::max(hi - lo, 1.0);
+  const auto cost = [&](const cv::Point& q) {
+    const double light = (grey.at<uchar>(q) - lo) / range; // 0 on the darkest pixel of the corridor
+    return 0.05 + light * light;
+  };
+  cv::Mat dist(mask.size(), CV_64F, cv::Scalar(std::numeric_limits<double>::infinity()));
+  cv::Mat from(mask.size(), CV_32S, cv::Scalar(-1));
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  const auto key = [&](const cv::Point& q) { return q.y * mask.cols + q.x; };
+  dist.at<double>(start) = 0;
+  queue.emplace(0, key(start));
+  while (!queue.empty()) {
+    const auto [d, k] = queue.top();
+    queue.pop();
+    const cv::Point q(k % mask.cols, k / mask.cols);
+    if (d > dist.at<double>(q)) continue;
+    if (q == goal) break;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const cv::Point n(q.x + dx, q.y + dy);
+        if ((dx == 0 && dy == 0) || n.x < 0 || n.y < 0 || n.x >= mask.cols || n.y >= mask.rows ||
+            !corridor.at<uchar>(n))
+          continue;
+        const double nd = d + cost(n) * std::hypot(dx, dy);
+        if (nd < dist.at<double>(n)) {
+          dist.at<double>(n) = nd, from.at<int>(n) = k;
+          queue.emplace(nd, key(n));
+        }
+      }
+  }
+  if (from.at<int>(goal) < 0) return stem;
+  std::vector<cv::Point> path{goal};
+  while (path.back() != start) {
+    const int k = from.at<int>(path.back());
+    path.emplace_back(k % mask.cols, k / mask.cols);
+  }
+  path.push_back(stem.front()); // out through the notch
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+} // namespace
+
+LegSlits leg_slits(const cv::Mat& mask, const Skeleton& s, const BodyPlan& plan, const cv::Mat& picture) {
   LegSlits out;
   out.mask = cv::Mat::zeros(mask.size(), CV_8U);
   if (plan.trunk.empty()) return out;
@@ -83,6 +160,7 @@ LegSlits leg_slits(const cv::Mat& mask, const Skeleton& s, const BodyPlan& plan)
     }
     if (line.size() < 2) continue;
     const int width = std::clamp(static_cast<int>(std::lround(0.08 * r_part)), 2, 6);
+    if (!picture.empty()) line = along_strokes(mask, picture, line, r_part);
     cv::polylines(out.mask, line, false, cv::Scalar(255), width, cv::LINE_8);
     // A rounded end four widths across, as a crack is stopped by drilling its tip: the triangles there need
     // room to open (measured: the slit tips folded 3 to 6 triangles on the goat without it).

@@ -18,7 +18,7 @@ TargetCharacter target_from_image(const Image& image, const std::string& name, c
     const ForegroundMask whole = foreground_mask(image);
     const Skeleton first = skeleton_from_mask(whole.mask);
     LegSlits slits;
-    if (o.slits) slits = leg_slits(whole.mask, first, body_plan(first));
+    if (o.slits) slits = leg_slits(whole.mask, first, body_plan(first), image.bgra);
     out.stems = slits.stems;
     out.slit_pixels = slits.mask.empty() ? 0 : cv::countNonZero(slits.mask);
     ForegroundMask cut = whole;

@@ -11,6 +11,7 @@ namespace retarget2d {
 struct RunExport {
   bool obj = true, png = true, mp4 = true, gif = false; // --formats
   double fps = 24;
+  double grow = 8; // pixels each triangle's underlay grows by (see render_frame): hides slits barely open
   // Called after each frame is solved and after each is rendered: (stage, done, total).
   std::function<void(const char* stage, int done, int total)> progress;
 };
@@ -24,7 +25,8 @@ struct RunReport {
 
 // Every frame of `retargeter` into OUTDIR (see the interface): report.json, match.json, mesh/base.obj and
 // mesh/frame_NNNN.obj, frames/frame_NNNN.png (the target textured with its own picture on a transparent
-// canvas that holds every frame), animation.mp4 and animation.gif as asked. Everything is written into a
+// canvas that holds every frame), animation.mp4 and animation.gif as asked; with png also match.png (the
+// matched skeletons) and sheet.png (eight frames, the reference's over the target's). Everything is written into a
 // temporary folder beside OUTDIR and renamed onto it when whole (an OUTDIR already there is replaced only
 // then). Throws InputError when OUTDIR's folder cannot be written.
 //   texture  BGRA picture the target mesh was cut from (its vertices are pixels of it)

@@ -17,4 +17,9 @@ namespace retarget2d {
 cv::Mat render_textured(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eigen::MatrixX2d& V,
                         const Eigen::MatrixX3i& F, cv::Size canvas, const std::vector<int>& order = {});
 
+// Paints over the transparent holes of a rendered character smaller than `max_area` pixels (the slits cut
+// between overlapping legs, where they have not opened onto the background), from the colours around them.
+//   bgra  CV_8UC4, changed in place
+void fill_small_holes(cv::Mat& bgra, double max_area);
+
 } // namespace retarget2d

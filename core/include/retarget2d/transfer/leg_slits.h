@@ -11,7 +11,7 @@ namespace retarget2d {
 // Where a drawing's two front (or two hind) legs overlap, its silhouette joins them: the skeleton has one
 // stem from the trunk down to where they part, and a single-layer mesh glues them there, so legs swinging
 // apart must fold it. The cut-out puppet's answer: a slit between them, from the notch where they part up
-// the stem's middle to one trunk thickness below the trunk, so each leg hangs from the body by its own top.
+// the stem to one trunk thickness below the trunk, so each leg hangs from the body by its own top.
 struct LegStem {
   int top = 0, part = 0;    // node ids: the trunk node the stem leaves, the node where the legs part
   int leg_a = 0, leg_b = 0; // node ids: the first node below `part` on each leg
@@ -20,9 +20,11 @@ struct LegSlits {
   cv::Mat mask;               // CV_8U, 255 on the slits (2 to 6 pixels wide by the legs' thickness)
   std::vector<LegStem> stems; // one per slit
 };
+// With the drawing, the slit follows its strokes (the near leg's outline) rather than the stem's middle.
 //   mask      CV_8U, nonzero on the character
 //   skeleton  of that mask;  plan  its body_plan
-LegSlits leg_slits(const cv::Mat& mask, const Skeleton& skeleton, const BodyPlan& plan);
+//   picture   BGRA drawing the mask is of (empty: cut along the stem)
+LegSlits leg_slits(const cv::Mat& mask, const Skeleton& skeleton, const BodyPlan& plan, const cv::Mat& picture = {});
 
 // The skeleton with each slit stem doubled, so each leg has its own bones up to the trunk: leg b's copy of
 // the stem (new nodes, ids after the largest) and the original for leg a, each moved half a thickness

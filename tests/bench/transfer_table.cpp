@@ -24,6 +24,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
+#include <map>
 
 using namespace retarget2d;
 
@@ -47,9 +49,10 @@ cv::Mat canvas_for(const Eigen::MatrixX2d& V, Eigen::RowVector2d& offset) {
   return cv::Mat(static_cast<int>(size.y()) + 10, static_cast<int>(size.x()) + 10, CV_8UC4, cv::Scalar(0, 0, 0, 0));
 }
 
-cv::Mat flat(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, const cv::Scalar& colour) {
-  Eigen::RowVector2d o;
-  cv::Mat m = canvas_for(V, o);
+// A mesh filled with one colour on a transparent canvas (by default one that holds it).
+cv::Mat flat(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, const cv::Scalar& colour, cv::Size size = {}) {
+  Eigen::RowVector2d o = Eigen::RowVector2d::Zero();
+  cv::Mat m = size.area() > 0 ? cv::Mat(size, CV_8UC4, cv::Scalar(0, 0, 0, 0)) : canvas_for(V, o);
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
     cv::Point p[3];
     for (int k = 0; k < 3; ++k)
@@ -73,7 +76,7 @@ void sheet(const Retargeter& rt, const cv::Mat& texture, const Sequence* truth, 
     const Eigen::MatrixX2d V = rt.frame(t).V;
     Eigen::RowVector2d o;
     const cv::Mat c = canvas_for(V, o);
-    rows[1].push_back(render_textured(texture, V0, V.rowwise() - o, F, c.size()));
+    rows[1].push_back(render_slit(texture, V0, V.rowwise() - o, F, c.size(), 8, 2000));
     if (truth) rows[2].push_back(flat(truth->frames[static_cast<size_t>(t)], GF, cv::Scalar(200, 120, 40, 255)));
   }
   std::vector<cv::Mat> all;
@@ -98,9 +101,35 @@ void row(const std::string& name, const Retargeter& rt, const Sequence* truth, c
   }
 }
 
+// Eight frames of a motion on one canvas (so they keep one scale in a contact sheet).
+std::vector<cv::Mat> strip(const std::vector<Eigen::MatrixX2d>& frames,
+                           const std::function<cv::Mat(const Eigen::MatrixX2d&, cv::Size)>& draw) {
+  Eigen::RowVector2d lo = frames[0].colwise().minCoeff(), hi = frames[0].colwise().maxCoeff();
+  for (const auto& V : frames) lo = lo.cwiseMin(V.colwise().minCoeff()), hi = hi.cwiseMax(V.colwise().maxCoeff());
+  lo.array() -= 10, hi.array() += 10;
+  std::vector<cv::Mat> out;
+  const size_t step = std::max<size_t>(1, frames.size() / 8);
+  for (size_t t = 0; t < frames.size() && out.size() < 8; t += step)
+    out.push_back(draw(frames[t].rowwise() - lo, cv::Size(static_cast<int>(hi.x() - lo.x()), static_cast<int>(hi.y() - lo.y()))));
+  return out;
+}
+
+// The paper's Figs. 18 and 19 on the project's characters: the reference's gallop, then each target.
+struct Figure {
+  std::vector<cv::Mat> cells;
+  std::vector<std::string> captions;
+  void add(const std::vector<cv::Mat>& row, const std::string& caption) {
+    for (size_t k = 0; k < row.size(); ++k) {
+      cells.push_back(row[k]);
+      captions.push_back(k == 0 ? caption : "");
+    }
+  }
+};
+
 } // namespace
 
 int main(int argc, char** argv) {
+  std::map<std::string, Figure> figures; // by reference animal
   std::printf("%-34s %6s %7s %9s %7s %7s %7s %7s %5s %9s %8s\n", "pair", "frames", "flipped", "error", "iou", "still",
               "phase", "swing", "feet", "foot_err", "ms/frame");
   for (const char* gait : {"gallop", "walk"})
@@ -112,9 +141,34 @@ int main(int argc, char** argv) {
       const Sequence gt = test::sequence_of(truth);
       const std::string name = ref_animal + "-" + gait + "_to_" + tgt_animal;
       row(name, rt, &gt, t.image.bgra);
+      if (std::string(gait) == "gallop") {
+        Figure& fig = figures[ref_animal];
+        Eigen::MatrixX2d V0, RV;
+        Eigen::MatrixX3i F, RF;
+        mesh_to_matrices(rt.target(), V0, F);
+        mesh_to_matrices(rt.reference().base, RV, RF);
+        if (fig.cells.empty())
+          fig.add(strip(rt.reference().frames,
+                        [&](const Eigen::MatrixX2d& V, cv::Size size) {
+                          return flat(V, RF, cv::Scalar(110, 110, 110, 255), size);
+                        }),
+                  ref_animal + " (reference)");
+        std::vector<Eigen::MatrixX2d> solved;
+        for (int f = 0; f < rt.frames(); ++f) solved.push_back(rt.frame(f).V);
+        fig.add(strip(solved,
+                      [&](const Eigen::MatrixX2d& V, cv::Size size) {
+                        return render_slit(t.image.bgra, V0, V, F, size, 8, 2000);
+                      }),
+                tgt_animal);
+      }
       rt.set_transfer(Transfer::Feet);
       row(name + "(feet)", rt, &gt, t.image.bgra);
     }
+  if (const char* dir = std::getenv("RETARGET2D_FIGURES")) {
+    for (const auto& [animal, fig] : figures)
+      write_image(contact_sheet(fig.cells, fig.captions, 8, 200), std::string(dir) + "/transfer-" + animal + "-gallop.png");
+    std::printf("figures: %s/transfer-{horse,panther}-gallop.png\n", dir);
+  }
   for (const char* animal : {"horse", "panther", "camel", "cat"})
     for (const char* gait : {"gallop", "walk"}) {
       const Motion ref = make_motion(animal, gait);

@@ -18,7 +18,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <limits>
 #include <random>
 
 namespace retarget2d {
@@ -48,38 +47,6 @@ struct TempDir {
     if (!path.empty()) fs::remove_all(path, ec);
   }
 };
-
-// The target drawn for one frame: first an underlay of every triangle grown by `grow` pixels about its
-// centroid (texture and canvas alike, so each keeps its own affine map), then the mesh itself over it:
-// slits that open only a little between overlapping legs show the legs' colours, not the background.
-cv::Mat render_frame(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eigen::MatrixX2d& V,
-                     const Eigen::MatrixX3i& F, cv::Size canvas, double grow) {
-  Eigen::MatrixX2d T3(3 * F.rows(), 2), V3(3 * F.rows(), 2);
-  Eigen::MatrixX3i F3(F.rows(), 3);
-  for (Eigen::Index f = 0; f < F.rows(); ++f) {
-    const Eigen::RowVector2d c = (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2))) / 3.0;
-    const Eigen::RowVector2d tc = (T.row(F(f, 0)) + T.row(F(f, 1)) + T.row(F(f, 2))) / 3.0;
-    double reach = std::numeric_limits<double>::infinity(); // centroid to the nearest vertex
-    for (int k = 0; k < 3; ++k) reach = std::min(reach, (V.row(F(f, k)) - c).norm());
-    const double scale = reach > 1e-9 ? 1 + grow / reach : 1;
-    for (int k = 0; k < 3; ++k) {
-      V3.row(3 * f + k) = c + scale * (V.row(F(f, k)) - c);
-      T3.row(3 * f + k) = tc + scale * (T.row(F(f, k)) - tc);
-      F3(f, k) = static_cast<int>(3 * f + k);
-    }
-  }
-  cv::Mat out = render_textured(texture, T3, V3, F3, canvas);
-  const cv::Mat top = render_textured(texture, T, V, F, canvas);
-  for (int y = 0; y < out.rows; ++y)
-    for (int x = 0; x < out.cols; ++x) {
-      const cv::Vec4b a = top.at<cv::Vec4b>(y, x);
-      cv::Vec4b& b = out.at<cv::Vec4b>(y, x);
-      const int alpha = a[3];
-      for (int k = 0; k < 3; ++k) b[k] = static_cast<uchar>((a[k] * alpha + b[k] * (255 - alpha)) / 255);
-      b[3] = static_cast<uchar>(alpha + b[3] * (255 - alpha) / 255);
-    }
-  return out;
-}
 
 } // namespace
 
@@ -150,9 +117,7 @@ RunReport write_run(const Retargeter& rt, const cv::Mat& texture, const std::str
     if (options.png) fs::create_directory(tmp.path / "frames");
     for (int t = 0; t < n; ++t) {
       const Eigen::MatrixX2d V = frames[static_cast<size_t>(t)].V.rowwise() - lo.transpose();
-      cv::Mat image = render_frame(texture, V0, V, F, canvas, options.grow);
-      // Slits closed again in this frame show as pinholes: paint them (up to 1 % of the character's area).
-      fill_small_holes(image, 0.01 * area);
+      cv::Mat image = render_slit(texture, V0, V, F, canvas, options.grow, 0.01 * area);
       if (options.png) {
         char name[32];
         std::snprintf(name, sizeof name, "frame_%04d.png", t + 1);

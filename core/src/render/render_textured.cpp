@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 
 namespace retarget2d {
@@ -104,5 +105,36 @@ void fill_small_holes(cv::Mat& bgra, double max_area) {
     left.swap(still);
   }
 }
+
+cv::Mat render_slit(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,
+                    cv::Size canvas, double grow, double pinhole) {
+  Eigen::MatrixX2d T3(3 * F.rows(), 2), V3(3 * F.rows(), 2);
+  Eigen::MatrixX3i F3(F.rows(), 3);
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    const Eigen::RowVector2d c = (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2))) / 3.0;
+    const Eigen::RowVector2d tc = (T.row(F(f, 0)) + T.row(F(f, 1)) + T.row(F(f, 2))) / 3.0;
+    double reach = std::numeric_limits<double>::infinity(); // centroid to the nearest vertex
+    for (int k = 0; k < 3; ++k) reach = std::min(reach, (V.row(F(f, k)) - c).norm());
+    const double scale = reach > 1e-9 ? 1 + grow / reach : 1;
+    for (int k = 0; k < 3; ++k) {
+      V3.row(3 * f + k) = c + scale * (V.row(F(f, k)) - c);
+      T3.row(3 * f + k) = tc + scale * (T.row(F(f, k)) - tc);
+      F3(f, k) = static_cast<int>(3 * f + k);
+    }
+  }
+  cv::Mat out = render_textured(texture, T3, V3, F3, canvas);
+  const cv::Mat top = render_textured(texture, T, V, F, canvas);
+  for (int y = 0; y < out.rows; ++y)
+    for (int x = 0; x < out.cols; ++x) {
+      const cv::Vec4b a = top.at<cv::Vec4b>(y, x);
+      cv::Vec4b& b = out.at<cv::Vec4b>(y, x);
+      const int alpha = a[3];
+      for (int k = 0; k < 3; ++k) b[k] = static_cast<uchar>((a[k] * alpha + b[k] * (255 - alpha)) / 255);
+      b[3] = static_cast<uchar>(alpha + b[3] * (255 - alpha) / 255);
+    }
+  fill_small_holes(out, pinhole);
+  return out;
+}
+
 
 } // namespace retarget2d

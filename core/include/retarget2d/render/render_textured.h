@@ -22,4 +22,11 @@ cv::Mat render_textured(const cv::Mat& texture, const Eigen::MatrixX2d& T, const
 //   bgra  CV_8UC4, changed in place
 void fill_small_holes(cv::Mat& bgra, double max_area);
 
+// A slit character (target_from_image) drawn: first an underlay of every triangle grown by `grow` pixels
+// about its centroid (texture and canvas alike, so each keeps its own affine map), then render_textured
+// over it, so slits that open only a little between overlapping legs show the legs' colours, not the
+// background; then fill_small_holes up to `pinhole` pixels for slits closed again.
+cv::Mat render_slit(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,
+                    cv::Size canvas, double grow, double pinhole);
+
 } // namespace retarget2d

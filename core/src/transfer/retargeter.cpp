@@ -569,18 +569,42 @@ RetargetFrame Retargeter::frame(int t) const {
   }
 
   const auto start = std::chrono::steady_clock::now();
-  out.V = deformation_solve(solver_, G, P);
-  out.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-
-  const Eigen::MatrixX4d D = deformation_gradients(inverses_, F_, out.V);
-  for (Eigen::Index f = 0; f < F_.rows(); ++f) {
-    const Eigen::Vector2d a = (V0_.row(F_(f, 1)) - V0_.row(F_(f, 0))).transpose(),
-                          b = (V0_.row(F_(f, 2)) - V0_.row(F_(f, 0))).transpose();
-    const double area0 = 0.5 * (a.x() * b.y() - a.y() * b.x());
-    out.energy += std::abs(area0) * (D.row(f) - G.row(f)).squaredNorm();
-    const double det = D(f, 0) * D(f, 3) - D(f, 1) * D(f, 2);
-    if (!(det > 0)) ++out.flipped;
+  Eigen::MatrixX4d target = G;
+  // A triangle that turns over (a thin tail tip bending within one triangle) gets, with the faces around
+  // it, the mean matrix of its neighbourhood, and the frame is solved again: one more right-hand side and
+  // back-substitution each time, at most `repairs` times.
+  for (int round = 0;; ++round) {
+    out.V = deformation_solve(solver_, target, P);
+    const Eigen::MatrixX4d D = deformation_gradients(inverses_, F_, out.V);
+    std::vector<Eigen::Index> turned;
+    for (Eigen::Index f = 0; f < F_.rows(); ++f)
+      if (!(D(f, 0) * D(f, 3) - D(f, 1) * D(f, 2) > 0)) turned.push_back(f);
+    out.flipped = static_cast<int>(turned.size());
+    if (turned.empty() || round == options_.repairs) {
+      out.energy = (area_.asDiagonal() * (D - target).rowwise().squaredNorm().matrix()).sum();
+      break;
+    }
+    std::vector<bool> region(static_cast<size_t>(F_.rows()), false);
+    std::vector<Eigen::Index> ring = turned;
+    for (const Eigen::Index f : ring) region[static_cast<size_t>(f)] = true;
+    for (int grow = 0; grow < 2; ++grow) {
+      std::vector<Eigen::Index> next;
+      for (const Eigen::Index f : ring)
+        for (const int g : face_next_[static_cast<size_t>(f)])
+          if (!region[static_cast<size_t>(g)]) region[static_cast<size_t>(g)] = true, next.push_back(g);
+      ring.swap(next);
+    }
+    Eigen::MatrixX4d relaxed = target;
+    for (Eigen::Index f = 0; f < F_.rows(); ++f) {
+      if (!region[static_cast<size_t>(f)]) continue;
+      double w = area_(f);
+      relaxed.row(f) = area_(f) * target.row(f);
+      for (const int g : face_next_[static_cast<size_t>(f)]) relaxed.row(f) += area_(g) * target.row(g), w += area_(g);
+      relaxed.row(f) /= w;
+    }
+    target = relaxed;
   }
+  out.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
 

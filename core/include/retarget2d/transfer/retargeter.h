@@ -48,15 +48,18 @@ struct RetargetOptions {
   double ik_limit = 15;
   // How far each triangle's bone matrix is blended with its neighbours', in median bone half-thicknesses.
   double smoothing = 0.5;
+  // Frames with a triangle turned over are solved again, up to this many times, with the matrices around
+  // such triangles relaxed to their neighbourhood's mean (0: never).
+  int repairs = 8;
 };
 
 // One retargeted frame.
 struct RetargetFrame {
   Eigen::MatrixX2d V;     // #V by 2 target vertex positions
   Eigen::MatrixX2d nodes; // #nodes by 2 transfer skeleton nodes, chained from the root
-  int flipped = 0;        // triangles whose orientation turned over
+  int flipped = 0;        // triangles whose orientation turned over (after the repairs)
   double energy = 0;      // the solve's residual, sum area ||D - G||^2 (pixels^2)
-  double solve_ms = 0;    // right-hand side and back-substitution
+  double solve_ms = 0;    // right-hand side and back-substitution (each repair's too)
 };
 
 // The whole transfer (method 3 and 4), built once from a reference sequence and a target and shared by the

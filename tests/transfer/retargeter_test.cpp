@@ -1,4 +1,5 @@
 #include "retarget2d/error.h"
+#include "retarget2d/image/read_image.h"
 #include "retarget2d/matching/skeleton_graph.h"
 #include "retarget2d/motion/deformation_gradients.h"
 #include "retarget2d/synth/animals.h"
@@ -198,4 +199,35 @@ TEST(Retargeter, RefusesCharactersOfWildlyDifferentSizes) {
   for (const auto v : base.vertices()) base.set_point(v, base.point(v) * 1000);
   scaled.base = base;
   EXPECT_THROW(Retargeter(scaled, p.target.mesh.mesh, p.target.skeleton), InputError);
+}
+
+// Real data: the 2D horse gallop (Sumner and Popovic's, in ../shared/data) onto Sumner's camel drawing
+// gallops in phase; onto the GLID deer the skeleton stage merges its hip and chest junctions and the
+// match takes the neck for the trunk (issues 4 and 6), so only its figures are printed. Both videos play
+// back whole.
+TEST(Retargeter, RealGallopOntoTheCamelAndTheDeer) {
+  RETARGET2D_SHARED_DATA_OR_SKIP(data);
+  const Sequence gallop = read_sequence(data + "/motion/sumner_gallop_2d/horse");
+  const MotionJoints joints = motion_joints(gallop);
+  for (const auto& [name, path] :
+       {std::pair<std::string, std::string>{"camel", "/motion/sumner_gallop_2d/camel/image.png"},
+        {"deer", "/characters/glid/deer/image.png"}}) {
+    const TargetCharacter t = target_from_image(read_image(data + path), name);
+    const Retargeter rt(gallop, t.mesh.mesh, t.skeleton, {}, &joints, t.stems);
+    const test::TransferScore s = test::score_transfer(rt, nullptr);
+    std::printf("  horse gallop onto the %s: %d frames, %d triangles turned over in all (of %zu a frame), feet %d "
+                "in phase %.2f, swing %.2f\n",
+                name.c_str(), s.frames, s.flipped, rt.target().n_faces(), s.feet, s.feet_phase, s.feet_swing);
+    if (name == "camel") {
+      EXPECT_GE(s.feet, 4);
+      EXPECT_GT(s.feet_phase, 0.9);
+      EXPECT_GT(s.feet_swing, 0.5);
+      EXPECT_LT(s.flipped, static_cast<int>(rt.target().n_faces()) * s.frames / 1000);
+    }
+    test::TempDir tmp;
+    const auto r = test::run_cli("run --reference '" + data + "/motion/sumner_gallop_2d/horse' --target '" + data +
+                                 path + "' -o " + tmp.file("out") + " --formats mp4");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(test::video_frame_count(tmp.file("out/animation.mp4")), static_cast<int>(gallop.frames.size()));
+  }
 }

@@ -71,7 +71,7 @@ int run_command(const RunArgs& args) {
       if (done == total) std::fputc('\n', stderr);
     };
 
-  const Sequence sequence = read_sequence(args.reference);
+  Sequence sequence = read_sequence(args.reference);
   const Image image = read_image(args.target);
   auto t = std::chrono::steady_clock::now();
   TargetOptions target_options;
@@ -91,8 +91,8 @@ int run_command(const RunArgs& args) {
   t = std::chrono::steady_clock::now();
   std::unique_ptr<Retargeter> rt;
   try {
-    rt = std::make_unique<Retargeter>(sequence, std::move(target.mesh.mesh), std::move(target.skeleton), options,
-                                      &joints, std::move(target.stems));
+    rt = std::make_unique<Retargeter>(std::move(sequence), std::move(target.mesh.mesh), std::move(target.skeleton),
+                                      options, &joints, std::move(target.stems));
   } catch (const InputError& e) {
     rethrow_with_file(args.target, e);
   }

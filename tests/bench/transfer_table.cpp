@@ -5,14 +5,13 @@
 // (correlation of their horizontal motion with the reference's) and swing (range ratio). Then
 // self-transfer (each reference onto its own drawing) and, with ../shared/data, the real gallop onto the
 // cartoon deer and the camel (no truth there: flips, phase and swing only). RETARGET2D_ARTIFACTS=DIR writes
-// a contact sheet per row.
+// a contact sheet per row, RETARGET2D_FIGURES=DIR the two figures of the README, RETARGET2D_NO_SLITS=1
+// measures the targets without leg slits. ms/frame includes the scoring.
 //   transfer_table [DATA]
 #include "retarget2d/image/read_image.h"
 #include "retarget2d/io/image_io.h"
-#include "retarget2d/mesh/mesh_from_image.h"
 #include "retarget2d/render/contact_sheet.h"
 #include "retarget2d/render/render_textured.h"
-#include "retarget2d/skeleton/skeleton_from_mask.h"
 #include "retarget2d/synth/animals.h"
 #include "retarget2d/transfer/target_from_image.h"
 #include "support/test_support.h"
@@ -71,7 +70,7 @@ void sheet(const Retargeter& rt, const cv::Mat& texture, const Sequence* truth, 
   mesh_to_matrices(rt.reference().base, RV, RF);
   if (truth) mesh_to_matrices(truth->base, GV, GF);
   std::vector<cv::Mat> rows[3];
-  for (int t = 0; t < rt.frames(); t += std::max(1, rt.frames() / 8)) {
+  for (int t = 0; t < rt.frames(); t += std::max(1, (rt.frames() + 7) / 8)) {
     rows[0].push_back(flat(rt.reference().frames[static_cast<size_t>(t)], RF, cv::Scalar(110, 110, 110, 255)));
     const Eigen::MatrixX2d V = rt.frame(t).V;
     Eigen::RowVector2d o;
@@ -108,9 +107,10 @@ std::vector<cv::Mat> strip(const std::vector<Eigen::MatrixX2d>& frames,
   for (const auto& V : frames) lo = lo.cwiseMin(V.colwise().minCoeff()), hi = hi.cwiseMax(V.colwise().maxCoeff());
   lo.array() -= 10, hi.array() += 10;
   std::vector<cv::Mat> out;
-  const size_t step = std::max<size_t>(1, frames.size() / 8);
+  const size_t step = std::max<size_t>(1, (frames.size() + 7) / 8);
   for (size_t t = 0; t < frames.size() && out.size() < 8; t += step)
-    out.push_back(draw(frames[t].rowwise() - lo, cv::Size(static_cast<int>(hi.x() - lo.x()), static_cast<int>(hi.y() - lo.y()))));
+    out.push_back(
+        draw(frames[t].rowwise() - lo, cv::Size(static_cast<int>(hi.x() - lo.x()), static_cast<int>(hi.y() - lo.y()))));
   return out;
 }
 
@@ -155,10 +155,8 @@ int main(int argc, char** argv) {
                   ref_animal + " (reference)");
         std::vector<Eigen::MatrixX2d> solved;
         for (int f = 0; f < rt.frames(); ++f) solved.push_back(rt.frame(f).V);
-        fig.add(strip(solved,
-                      [&](const Eigen::MatrixX2d& V, cv::Size size) {
-                        return render_slit(t.image.bgra, V0, V, F, size, 8, 2000);
-                      }),
+        fig.add(strip(solved, [&](const Eigen::MatrixX2d& V,
+                                  cv::Size size) { return render_slit(t.image.bgra, V0, V, F, size, 8, 2000); }),
                 tgt_animal);
       }
       rt.set_transfer(Transfer::Feet);
@@ -166,7 +164,8 @@ int main(int argc, char** argv) {
     }
   if (const char* dir = std::getenv("RETARGET2D_FIGURES")) {
     for (const auto& [animal, fig] : figures)
-      write_image(contact_sheet(fig.cells, fig.captions, 8, 200), std::string(dir) + "/transfer-" + animal + "-gallop.png");
+      write_image(contact_sheet(fig.cells, fig.captions, 8, 200),
+                  std::string(dir) + "/transfer-" + animal + "-gallop.png");
     std::printf("figures: %s/transfer-{horse,panther}-gallop.png\n", dir);
   }
   for (const char* animal : {"horse", "panther", "camel", "cat"})

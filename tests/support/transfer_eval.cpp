@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace retarget2d::test {
 
@@ -93,6 +94,8 @@ TransferScore score_transfer(const Retargeter& rt, const Sequence* truth) {
   const double height = V0.col(1).maxCoeff() - V0.col(1).minCoeff();
   TransferScore s;
   s.frames = rt.frames();
+  if (truth && static_cast<int>(truth->frames.size()) != s.frames)
+    throw std::invalid_argument("score_transfer: the truth has another number of frames");
   // Feet: matched pairs of foot tips, followed by the reference's tracks and the target's nearest vertex.
   const Skeleton& R = rt.joints().corrected.skeleton;
   const Skeleton& T = rt.target_skeleton();

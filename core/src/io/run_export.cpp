@@ -52,9 +52,10 @@ struct TempDir {
 
 RunReport write_run(const Retargeter& rt, const cv::Mat& texture, const std::string& outdir, const RunExport& options,
                     const std::vector<std::pair<std::string, double>>& timings) {
-  const fs::path out(outdir);
+  fs::path out = fs::path(outdir).lexically_normal();
+  if (!out.has_filename()) out = out.parent_path(); // "results/" is the folder results
   if (fs::exists(out) && !fs::is_directory(out)) throw InputError(outdir + ": exists and is not a folder");
-  TempDir tmp(out.lexically_normal());
+  TempDir tmp(out);
   const int n = rt.frames();
   const auto progress = [&](const char* stage, int done) {
     if (options.progress) options.progress(stage, done, n);
@@ -141,7 +142,7 @@ RunReport write_run(const Retargeter& rt, const cv::Mat& texture, const std::str
       lo = lo.cwiseMin(f.colwise().minCoeff()), hi = hi.cwiseMax(f.colwise().maxCoeff());
     std::vector<cv::Mat> cells;
     std::vector<std::string> captions;
-    const int step = std::max(1, n / 8);
+    const int step = std::max(1, (n + 7) / 8); // eight frames at most
     for (int t = 0; t < n; t += step) {
       cv::Mat cell(static_cast<int>(hi.y() - lo.y()) + 2, static_cast<int>(hi.x() - lo.x()) + 2, CV_8UC4,
                    cv::Scalar(0, 0, 0, 0));
@@ -157,7 +158,7 @@ RunReport write_run(const Retargeter& rt, const cv::Mat& texture, const std::str
     }
     const size_t columns = cells.size();
     for (int t = 0; t < n; t += step) {
-      cells.push_back(images.empty() ? cv::Mat() : images[static_cast<size_t>(t)]);
+      cells.push_back(images[static_cast<size_t>(t)]);
       captions.push_back("target " + std::to_string(t + 1));
     }
     if (!images.empty())
@@ -195,8 +196,10 @@ RunReport write_run(const Retargeter& rt, const cv::Mat& texture, const std::str
   }
   fs::rename(tmp.path, out, ec);
   if (ec) {
-    if (!old.empty()) fs::rename(old, out);
-    throw InputError(outdir + ": cannot be written (" + ec.message() + ")");
+    const std::string why = ec.message();
+    if (!old.empty()) fs::rename(old, out, ec);
+    throw InputError(outdir + ": cannot be written (" + why + ")" +
+                     (!old.empty() && ec ? "; the previous one is kept as " + old.string() : ""));
   }
   tmp.path.clear();
   if (!old.empty()) fs::remove_all(old, ec);

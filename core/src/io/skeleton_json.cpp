@@ -82,7 +82,8 @@ Skeleton skeleton_from_json(const std::string& text, const std::string& name) {
     bone.from = b["from"], bone.to = b["to"];
     const std::string where = "bone " + std::to_string(bone.id);
     if (!at.count(bone.from) || !at.count(bone.to))
-      throw fail(where + " joins node " + std::to_string(at.count(bone.from) ? bone.to : bone.from) + ", which does not exist");
+      throw fail(where + " joins node " + std::to_string(at.count(bone.from) ? bone.to : bone.from) +
+                 ", which does not exist");
     if (b.contains("path") && b["path"].is_array() && b["path"].size() >= 2) {
       bone.path.resize(static_cast<Eigen::Index>(b["path"].size()), 2);
       for (size_t i = 0; i < b["path"].size(); ++i) {
@@ -144,8 +145,8 @@ void check_inside(const Skeleton& skeleton, const cv::Mat& mask, double toleranc
   };
   for (const auto& n : skeleton.nodes)
     if (far_outside(n.x, n.y))
-      throw InputError(name + ": node " + std::to_string(n.id) + " (" + std::to_string(n.x) + ", " + std::to_string(n.y) +
-                       ") lies outside the character");
+      throw InputError(name + ": node " + std::to_string(n.id) + " (" + std::to_string(n.x) + ", " +
+                       std::to_string(n.y) + ") lies outside the character");
   for (const auto& b : skeleton.bones)
     for (Eigen::Index i = 0; i < b.path.rows(); ++i)
       if (far_outside(b.path(i, 0), b.path(i, 1)))

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 
 namespace retarget2d {
@@ -28,8 +29,19 @@ cv::Mat over_background(const cv::Mat& bgra, const cv::Scalar& background) {
   return out;
 }
 
-void write_mp4(const std::vector<cv::Mat>& frames, const std::string& path, double fps) {
+namespace {
+
+void check_frames(const std::vector<cv::Mat>& frames, const std::string& path) {
   if (frames.empty()) throw InputError(path + ": no frame to write");
+  for (const cv::Mat& f : frames)
+    if (f.type() != CV_8UC4 || f.size() != frames[0].size())
+      throw std::invalid_argument(path + ": the frames must be BGRA and all of one size");
+}
+
+} // namespace
+
+void write_mp4(const std::vector<cv::Mat>& frames, const std::string& path, double fps) {
+  check_frames(frames, path);
   write_atomically(path, [&](const std::string& tmp) {
     cv::VideoWriter writer(tmp, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, frames[0].size());
     if (!writer.isOpened()) throw InputError(path + ": the video writer cannot encode MPEG-4 here");
@@ -39,15 +51,18 @@ void write_mp4(const std::vector<cv::Mat>& frames, const std::string& path, doub
 }
 
 void write_gif(const std::vector<cv::Mat>& frames, const std::string& path, double fps) {
-  if (frames.empty()) throw InputError(path + ": no frame to write");
+  check_frames(frames, path);
   write_atomically(path, [&](const std::string& tmp) {
     int error = 0;
-    GifFileType* gif = EGifOpenFileName(tmp.c_str(), false, &error);
-    if (!gif) throw InputError(path + ": cannot be written (" + GifErrorString(error) + ")");
-    const auto fail = [&](const char* what) {
-      EGifCloseFile(gif, &error);
-      throw std::runtime_error(path + ": " + what);
+    // Closed on every way out (the buffers below may throw bad_alloc).
+    const auto close = [](GifFileType* g) {
+      int e = 0;
+      EGifCloseFile(g, &e);
     };
+    std::unique_ptr<GifFileType, decltype(close)> owner(EGifOpenFileName(tmp.c_str(), false, &error), close);
+    GifFileType* gif = owner.get();
+    if (!gif) throw InputError(path + ": cannot be written (" + GifErrorString(error) + ")");
+    const auto fail = [&](const char* what) { throw std::runtime_error(path + ": " + what); };
     const int w = frames[0].cols, h = frames[0].rows;
     EGifSetGifVersion(gif, true);
     if (EGifPutScreenDesc(gif, w, h, 8, 0, nullptr) == GIF_ERROR) fail("screen descriptor");
@@ -91,7 +106,8 @@ void write_gif(const std::vector<cv::Mat>& frames, const std::string& path, doub
         if (EGifPutLine(gif, index.data() + static_cast<size_t>(y) * static_cast<size_t>(w), w) == GIF_ERROR)
           fail("pixels");
     }
-    if (EGifCloseFile(gif, &error) == GIF_ERROR) throw std::runtime_error(path + ": " + GifErrorString(error));
+    if (EGifCloseFile(owner.release(), &error) == GIF_ERROR)
+      throw std::runtime_error(path + ": " + GifErrorString(error));
     // giflib creates its file readable by its owner only; the other exports are not.
     std::filesystem::permissions(tmp, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write |
                                           std::filesystem::perms::group_read | std::filesystem::perms::others_read);

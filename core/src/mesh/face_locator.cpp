@@ -75,7 +75,8 @@ FaceLocator::Hit FaceLocator::locate(const Eigen::Vector2d& p) const {
   const double outside = std::max({origin_.x() - p.x(), p.x() - (origin_.x() + nx_ * cell_), origin_.y() - p.y(),
                                    p.y() - (origin_.y() + ny_ * cell_), 0.0});
   for (int ring = 0; ring < std::max(nx_, ny_); ++ring) {
-    if (best.face >= 0 && (ring - 1) * cell_ + outside > best.distance) break;
+    // Every cell of this ring lies at least this far from p (outside the grid: at least `outside`).
+    if (best.face >= 0 && std::max(outside, (ring - 1) * cell_) > best.distance) break;
     for (int y = cy - ring; y <= cy + ring; ++y)
       for (int x = cx - ring; x <= cx + ring; ++x) {
         if (std::max(std::abs(x - cx), std::abs(y - cy)) != ring || x < 0 || y < 0 || x >= nx_ || y >= ny_) continue;

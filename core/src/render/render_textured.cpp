@@ -69,13 +69,16 @@ void fill_small_holes(cv::Mat& bgra, double max_area) {
   const cv::Mat empty = channels[3] < 128;
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(empty, labels, stats, centroids, 4, CV_32S);
-  cv::Mat holes = cv::Mat::zeros(bgra.size(), CV_8U);
+  std::vector<uchar> small(static_cast<size_t>(n), 0); // per component: a hole to paint
   for (int i = 1; i < n; ++i) {
     const int x = stats.at<int>(i, cv::CC_STAT_LEFT), y = stats.at<int>(i, cv::CC_STAT_TOP);
     const int w = stats.at<int>(i, cv::CC_STAT_WIDTH), h = stats.at<int>(i, cv::CC_STAT_HEIGHT);
     const bool border = x == 0 || y == 0 || x + w == bgra.cols || y + h == bgra.rows;
-    if (!border && stats.at<int>(i, cv::CC_STAT_AREA) <= max_area) holes |= labels == i;
+    small[static_cast<size_t>(i)] = !border && stats.at<int>(i, cv::CC_STAT_AREA) <= max_area ? 255 : 0;
   }
+  cv::Mat holes(bgra.size(), CV_8U);
+  for (int y = 0; y < bgra.rows; ++y)
+    for (int x = 0; x < bgra.cols; ++x) holes.at<uchar>(y, x) = small[static_cast<size_t>(labels.at<int>(y, x))];
   if (cv::countNonZero(holes) == 0) return;
   // Grow inwards from the rim: each pass gives the hole pixels touching painted ones their painted
   // neighbours' mean colour.
@@ -106,8 +109,8 @@ void fill_small_holes(cv::Mat& bgra, double max_area) {
   }
 }
 
-cv::Mat render_slit(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,
-                    cv::Size canvas, double grow, double pinhole) {
+cv::Mat render_slit(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eigen::MatrixX2d& V,
+                    const Eigen::MatrixX3i& F, cv::Size canvas, double grow, double pinhole) {
   Eigen::MatrixX2d T3(3 * F.rows(), 2), V3(3 * F.rows(), 2);
   Eigen::MatrixX3i F3(F.rows(), 3);
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
@@ -135,6 +138,5 @@ cv::Mat render_slit(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eig
   fill_small_holes(out, pinhole);
   return out;
 }
-
 
 } // namespace retarget2d

@@ -152,6 +152,22 @@ Retargeter::Retargeter(Sequence reference, Mesh target, Skeleton target_skeleton
                      std::to_string(std::lround(std::sqrt(ra))) + " against " +
                      std::to_string(std::lround(std::sqrt(ta))) + " pixels, square roots of their areas)");
   root_scale_ = options_.root_scale > 0 ? options_.root_scale : std::sqrt(ta / ra);
+  // What does not depend on the match: the skeleton the transfer moves (slit stems doubled), its nearest
+  // bones inside the shape, the reference's faces for point lookups, the blend's neighbour averaging.
+  transfer_skeleton_ = split_stems(target_skeleton_, stems_);
+  near_ = triangle_bones(V0_, F_, transfer_skeleton_);
+  ref_faces_ = std::make_unique<FaceLocator>(RV, RF);
+  RB_ = node_positions(joints_.corrected.skeleton);
+  TB_ = node_positions(transfer_skeleton_);
+  std::vector<Eigen::Triplet<double>> t;
+  for (Eigen::Index f = 0; f < F_.rows(); ++f) {
+    t.emplace_back(f, f, area_(f));
+    for (const int g : face_next_[static_cast<size_t>(f)]) t.emplace_back(f, g, area_(g));
+  }
+  average_.resize(F_.rows(), F_.rows());
+  average_.setFromTriplets(t.begin(), t.end());
+  const Eigen::VectorXd norm = average_ * Eigen::VectorXd::Ones(F_.rows());
+  average_ = norm.cwiseInverse().asDiagonal() * average_;
   rematch();
   factorise();
 }
@@ -187,7 +203,6 @@ void Retargeter::rematch() {
                                        : match_skeletons(R, target_skeleton_, options_.match);
   // The transfer moves the matched skeleton with slit stems doubled; where legs part is no longer a node
   // both follow, so its pair is dropped and each leg's chord runs from the trunk down its own leg.
-  transfer_skeleton_ = split_stems(target_skeleton_, stems_);
   const Skeleton& T = transfer_skeleton_;
   std::set<int> parted;
   for (const LegStem& stem : stems_) parted.insert(stem.part);
@@ -196,7 +211,7 @@ void Retargeter::rematch() {
   std::vector<int> ref_of(static_cast<size_t>(nt), -1); // target node index -> matched reference node index
   for (const auto& p : match_.pairs)
     if (!parted.count(p.target)) ref_of[static_cast<size_t>(gt.index.at(p.target))] = gr.index.at(p.reference);
-  const Eigen::MatrixX2d RB = node_positions(R), TB = node_positions(T);
+  const Eigen::MatrixX2d &RB = RB_, &TB = TB_;
 
   // Orientation: the orthogonal part of the least-squares linear map between matched nodes.
   {
@@ -227,15 +242,12 @@ void Retargeter::rematch() {
   for (Eigen::Index i = 0; i < nt; ++i)
     if ((TB.row(i).transpose() - root_target_).norm() < (TB.row(root_node_).transpose() - root_target_).norm())
       root_node_ = static_cast<int>(i);
-  Eigen::MatrixX2d RV;
-  Eigen::MatrixX3i RF;
-  mesh_to_matrices(reference_.base, RV, RF);
-  const FaceLocator ref_faces(RV, RF);
+  const FaceLocator& ref_faces = *ref_faces_;
   torso_part_ = joints_.parts(ref_faces.locate(root_reference_).face);
 
   // Bones oriented away from the root, in breadth-first order.
   const size_t nb = T.bones.size();
-  oriented_.resize(static_cast<Eigen::Index>(nb), 2);
+  oriented_.setConstant(static_cast<Eigen::Index>(nb), 2, -1); // -1: a bone the root cannot reach
   bone_parent_.assign(nb, -1);
   bone_order_.clear();
   std::vector<int> in_bone(static_cast<size_t>(nt), -1); // the bone a node was reached by
@@ -291,6 +303,9 @@ void Retargeter::rematch() {
   chords_.resize(static_cast<Eigen::Index>(chord_list.size()), 2);
   for (size_t c = 0; c < chord_list.size(); ++c)
     chords_.row(static_cast<Eigen::Index>(c)) << chord_list[c].first, chord_list[c].second;
+  // Every chord's turn and length ratio in every frame, once per match.
+  chord_changes_.clear();
+  for (const auto& track : joints_.tracks) chord_changes_.push_back(bone_changes(RB, track, chords_));
   // The legs foot placement moves: each matched foot, its bones up to the trunk and the reference nodes
   // matched to its two ends.
   legs_.clear();
@@ -309,7 +324,7 @@ void Retargeter::rematch() {
       double length = 0;
       while (!on_trunk[static_cast<size_t>(n)] && in_bone[static_cast<size_t>(n)] >= 0) {
         leg.bones.insert(leg.bones.begin(), in_bone[static_cast<size_t>(n)]);
-        length += (TB.row(n) - TB.row(oriented_(in_bone[static_cast<size_t>(n)], 0))).norm();
+        length += length_of(in_bone[static_cast<size_t>(n)]);
         n = oriented_(in_bone[static_cast<size_t>(n)], 0);
       }
       leg.top = n;
@@ -319,7 +334,7 @@ void Retargeter::rematch() {
       const double ref_length = dist[static_cast<size_t>(leg.ref_foot)];
       if (!std::isfinite(ref_length) || ref_length <= 0) continue;
       leg.scale = length / ref_length;
-      // The foot's vertices: within half its thickness of the foot node (at least three).
+      // The foot's vertices: within half its half-thickness of the foot node (at least three).
       const Eigen::RowVector2d at = TB.row(foot);
       const double r = std::max(T.nodes[static_cast<size_t>(foot)].radius, 1e-9);
       std::vector<std::pair<double, int>> near;
@@ -335,10 +350,10 @@ void Retargeter::rematch() {
 
   // The target triangles: the bone nearest inside the shape, a triangle reached from the skeleton nearest
   // to nothing (cut off) following the root's first bone.
-  const TriangleBones near = triangle_bones(V0_, F_, T);
+  const TriangleBones& near = near_;
   face_bone_ = near.bone;
   for (Eigen::Index f = 0; f < F_.rows(); ++f)
-    if (face_bone_(f) < 0) face_bone_(f) = bone_order_.front();
+    if (face_bone_(f) < 0 || oriented_(face_bone_(f), 0) < 0) face_bone_(f) = bone_order_.front();
   if (options_.carry_parts) {
     std::vector<Polyline> paths;
     for (const auto& [a, d] : chord_list) paths.push_back(chord_path(R, gr, a, d));
@@ -357,8 +372,7 @@ void Retargeter::rematch() {
           crossing[static_cast<size_t>(joints_.parts(hit.face))].insert(static_cast<int>(c));
         if (paths[c].length() == 0) break;
       }
-    std::vector<std::vector<BoneChange>> changes;
-    for (const auto& track : joints_.tracks) changes.push_back(bone_changes(RB, track, chords_));
+    const auto& changes = chord_changes_;
     std::vector<int> part_chord(static_cast<size_t>(parts), -1);
     for (int p = 0; p < parts; ++p) {
       double best = std::numeric_limits<double>::infinity();
@@ -458,29 +472,20 @@ void Retargeter::blend_weights() {
   // One-hot bone weights averaged over each face and its neighbours (area-weighted), `smoothing_passes_`
   // times: a sparse #F by #bones matrix, so a frame's blend is one sparse product whatever the reach.
   std::vector<Eigen::Triplet<double>> t;
-  for (Eigen::Index f = 0; f < F_.rows(); ++f) {
-    t.emplace_back(f, f, area_(f));
-    for (const int g : face_next_[static_cast<size_t>(f)]) t.emplace_back(f, g, area_(g));
-  }
-  Eigen::SparseMatrix<double, Eigen::RowMajor> A(F_.rows(), F_.rows());
-  A.setFromTriplets(t.begin(), t.end());
-  const Eigen::VectorXd norm = A * Eigen::VectorXd::Ones(F_.rows());
-  A = norm.cwiseInverse().asDiagonal() * A;
-  t.clear();
   for (Eigen::Index f = 0; f < F_.rows(); ++f) t.emplace_back(f, face_bone_(f), 1.0);
   blend_.resize(F_.rows(), static_cast<Eigen::Index>(transfer_skeleton_.bones.size()));
   blend_.setFromTriplets(t.begin(), t.end());
-  for (int pass = 0; pass < smoothing_passes_; ++pass) {
-    blend_ = (A * blend_).pruned(1e-4);
-  }
+  for (int pass = 0; pass < smoothing_passes_; ++pass) blend_ = (average_ * blend_).pruned(1e-4);
+  // Pruning drops a little weight: each face's weights sum to one again, so no triangle shrinks.
+  const Eigen::VectorXd sum = blend_ * Eigen::VectorXd::Ones(blend_.cols());
+  blend_ = sum.cwiseInverse().asDiagonal() * blend_;
 }
 
 RetargetFrame Retargeter::frame(int t) const {
   if (t < 0 || t >= frames()) throw std::out_of_range("Retargeter::frame: no frame " + std::to_string(t));
   const size_t ft = static_cast<size_t>(t);
-  const Skeleton& R = joints_.corrected.skeleton;
-  const Eigen::MatrixX2d RB = node_positions(R), TB = node_positions(transfer_skeleton_);
-  const std::vector<BoneChange> changes = bone_changes(RB, joints_.tracks[ft], chords_);
+  const Eigen::MatrixX2d &RB = RB_, &TB = TB_;
+  const std::vector<BoneChange>& changes = chord_changes_[ft];
   const double sigma = Q_.determinant() < 0 ? -1.0 : 1.0;
   const Rigid2& torso = part_motion_[ft][static_cast<size_t>(torso_part_)];
   const double root_theta = sigma * std::atan2(torso.R(1, 0), torso.R(0, 0));
@@ -531,6 +536,8 @@ RetargetFrame Retargeter::frame(int t) const {
       std::vector<Eigen::Vector2d> p{out.nodes.row(leg.top).transpose()};
       for (const int b : leg.bones) p.push_back(out.nodes.row(oriented_(b, 1)).transpose());
       for (int iteration = 0; iteration < 16; ++iteration)
+        // Joints from the foot's parent node up: the last bone (a paw, a hoof) keeps the copied turn, since
+        // turning it alone to reach folded paws; a one-bone leg turns at its top.
         for (size_t j = p.size() - (p.size() > 2 ? 2 : 1); j-- > 0;) {
           const Eigen::Vector2d a = p.back() - p[j], b = goal - p[j];
           if (a.norm() < 1e-9 || b.norm() < 1e-9) continue;
@@ -580,7 +587,7 @@ RetargetFrame Retargeter::frame(int t) const {
     for (Eigen::Index f = 0; f < F_.rows(); ++f)
       if (!(D(f, 0) * D(f, 3) - D(f, 1) * D(f, 2) > 0)) turned.push_back(f);
     out.flipped = static_cast<int>(turned.size());
-    if (turned.empty() || round == options_.repairs) {
+    if (turned.empty() || round >= options_.repairs) {
       out.energy = (area_.asDiagonal() * (D - target).rowwise().squaredNorm().matrix()).sum();
       break;
     }

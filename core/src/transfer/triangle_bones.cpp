@@ -14,7 +14,6 @@ TriangleBones triangle_bones(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& 
   const Eigen::Index nf = F.rows();
   TriangleBones out;
   out.bone = Eigen::VectorXi::Constant(nf, -1);
-  out.point = Eigen::VectorXi::Zero(nf);
   out.along = Eigen::VectorXd::Zero(nf);
   out.across = Eigen::VectorXd::Zero(nf);
   out.distance = Eigen::VectorXd::Constant(nf, std::numeric_limits<double>::infinity());
@@ -81,7 +80,6 @@ TriangleBones triangle_bones(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& 
     double r = bone.radius.size() > p ? bone.radius(p) : 0;
     if (r <= 0) r = std::max(off.norm(), 1e-9);
     out.bone(f) = b;
-    out.point(f) = p;
     out.along(f) = along;
     out.across(f) = left / r;
   }

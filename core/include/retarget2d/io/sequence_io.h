@@ -9,9 +9,9 @@ namespace retarget2d {
 
 // A SEQUENCE (see the interface): one mesh, its base pose, and its vertex positions in every frame.
 struct Sequence {
-  Mesh base;                             // base pose, with texture coordinates when base.obj has them
-  std::vector<Eigen::MatrixX2d> frames;  // #V by 2 per frame, in the frames' order
-  std::vector<std::string> frame_files;  // file name of each frame
+  Mesh base;                            // base pose, with texture coordinates when base.obj has them
+  std::vector<Eigen::MatrixX2d> frames; // #V by 2 per frame, in the frames' order
+  std::vector<std::string> frame_files; // file name of each frame
 };
 
 // Reads a SEQUENCE directory: `base.obj` (or, without it, the first frame) as the base pose, the other

@@ -8,7 +8,7 @@ namespace retarget2d {
 
 // Writes frames as an MP4 video (OpenCV's video writer, MPEG-4 part 2), whole or not at all. Transparent
 // pixels are composited over white: a video has no alpha. Throws InputError when the path cannot be
-// written or the writer cannot encode.
+// written or the writer cannot encode, std::invalid_argument for frames not BGRA or not of one size.
 //   frames  all the same size, BGRA (CV_8UC4)
 void write_mp4(const std::vector<cv::Mat>& frames, const std::string& path, double fps = 24);
 

@@ -11,7 +11,7 @@ namespace retarget2d {
 // Where a drawing's two front (or two hind) legs overlap, its silhouette joins them: the skeleton has one
 // stem from the trunk down to where they part, and a single-layer mesh glues them there, so legs swinging
 // apart must fold it. The cut-out puppet's answer: a slit between them, from the notch where they part up
-// the stem to one trunk thickness below the trunk, so each leg hangs from the body by its own top.
+// the stem to within the trunk node's radius of it, so each leg hangs from the body by its own top.
 struct LegStem {
   int top = 0, part = 0;    // node ids: the trunk node the stem leaves, the node where the legs part
   int leg_a = 0, leg_b = 0; // node ids: the first node below `part` on each leg

@@ -1,6 +1,7 @@
 #pragma once
 #include "retarget2d/io/sequence_io.h"
 #include "retarget2d/matching/match_skeletons.h"
+#include "retarget2d/mesh/face_locator.h"
 #include "retarget2d/motion/motion_joints.h"
 #include "retarget2d/motion/part_motions.h"
 #include "retarget2d/transfer/bone_changes.h"
@@ -10,7 +11,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
-#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -58,14 +59,15 @@ struct RetargetFrame {
   Eigen::MatrixX2d V;     // #V by 2 target vertex positions
   Eigen::MatrixX2d nodes; // #nodes by 2 transfer skeleton nodes, chained from the root
   int flipped = 0;        // triangles whose orientation turned over (after the repairs)
-  double energy = 0;      // the solve's residual, sum area ||D - G||^2 (pixels^2)
-  double solve_ms = 0;    // right-hand side and back-substitution (each repair's too)
+  double energy = 0;      // the solve's residual, sum area ||D - G||^2 (pixels^2; G as the last repair relaxed it)
+  double solve_ms = 0;    // the solves with their flip checks (each repair's too)
 };
 
 // The whole transfer (method 3 and 4), built once from a reference sequence and a target and shared by the
-// command line, the viewer and the console. The reference's joints, the match, the triangles' bones and
-// the factorised solver are kept; frame(t) costs only bone changes, a right-hand side and two triangular
-// solves.
+// command line, the viewer and the console. The reference's joints, the match, every chord's change in
+// every frame, the triangles' blended bones and the factorised solver are kept; frame(t) costs the bones'
+// matrices down the tree (and foot placement's inverse kinematics), one sparse product, a right-hand side
+// and two triangular solves (again for each repair).
 //
 // How a target triangle moves: each target bone follows a chord of the reference skeleton, the two
 // reference nodes matched to the nearest matched nodes at its ends (so a knee the other side lacks does not
@@ -88,7 +90,8 @@ public:
   RetargetFrame frame(int t) const;
 
   // New matching weights: re-matches and re-assigns triangles; the factor is kept (it depends on the mesh
-  // and the root's vertices only, and those stay unless the match moves the root).
+  // and the constrained vertices only: the root's and, with foot placement, the feet's, which stay unless
+  // the match moves them).
   void set_weights(double eta, double gamma);
   // A new cross-bone scale: only the per-frame right-hand side changes.
   void set_beta(const Beta& beta) { options_.beta = beta; }
@@ -150,7 +153,12 @@ private:
   Eigen::VectorXd area_;                    // #F target face areas
   int smoothing_passes_ = 0;                // rings of neighbours that `smoothing` reaches at this mesh's density
   std::vector<std::vector<int>> face_next_; // per target face, the faces sharing an edge with it
-  Eigen::SparseMatrix<double, Eigen::RowMajor> blend_; // #F by #bones: each face's bone weights
+  Eigen::SparseMatrix<double, Eigen::RowMajor> blend_;   // #F by #bones: each face's bone weights
+  Eigen::SparseMatrix<double, Eigen::RowMajor> average_; // #F by #F: a face's area-weighted neighbourhood mean
+  TriangleBones near_;                                   // nearest transfer bone inside the shape, per face
+  std::unique_ptr<FaceLocator> ref_faces_;               // the reference's base mesh, for point lookups
+  Eigen::MatrixX2d RB_, TB_;                           // base node positions: reference (corrected), transfer skeleton
+  std::vector<std::vector<BoneChange>> chord_changes_; // per frame, per chord
 };
 
 } // namespace retarget2d

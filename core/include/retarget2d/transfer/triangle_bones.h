@@ -10,7 +10,6 @@ namespace retarget2d {
 // leg it is merely close to across empty space), and where along that bone it lies.
 struct TriangleBones {
   Eigen::VectorXi bone;     // #F index into skeleton.bones (-1 on a face the skeleton cannot reach)
-  Eigen::VectorXi point;    // #F index of the nearest point of that bone's path
   Eigen::VectorXd along;    // #F arc length from the bone's `from` node to that point, pixels
   Eigen::VectorXd across;   // #F signed distance of the face's centroid from the path, in the path's
                             //    half-thicknesses (positive to the left of from -> to, in x right, y down)

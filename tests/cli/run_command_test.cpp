@@ -62,7 +62,7 @@ TEST(CliRun, AskedFormatsOnlyAndTheOutdirReplacedWhole) {
   fs::create_directory(out);
   std::ofstream(out + "/stale.txt") << "old";
   const auto r = test::run_cli("run --reference '" + data + "/motions/cat-walk' --target '" + data +
-                               "/characters/panther/image.png' -o " + out + " --formats obj --triangles 800");
+                               "/characters/panther/image.png' -o " + out + "/ --formats obj --triangles 800");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_FALSE(fs::exists(out + "/stale.txt"));
   EXPECT_TRUE(fs::exists(out + "/mesh/frame_0024.obj"));

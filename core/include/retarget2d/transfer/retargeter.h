@@ -27,6 +27,9 @@ struct RetargetOptions {
   // The root's motion is the reference trunk's, its translation scaled by this; 0 takes the size ratio of
   // the two characters (the square root of their area ratio).
   double root_scale = 0;
+  // The reference's torso, whose rigid fit moves the root: its vertices within this fraction of the
+  // trunk's half-thickness of the trunk line (measured: 0.3 to 0.5 best; 1.0 no better than one part).
+  double torso = 0.4;
   // Weight of the soft constraints that pin the root (relative to the mesh's area): only translation is
   // left free by the gradients, so a small weight pins it without fighting them (firm constraints at
   // every node fold triangles at the joints).
@@ -77,7 +80,7 @@ struct RetargetFrame {
 // give it: its position relative to its nearest bone, carried onto the reference through the matched
 // skeleton, lands in a reference part, and that part's bone is the chord whose turns agree with the part's
 // own rigid motion. The root (the middle of the target's trunk) moves as a rigid fit of the reference's
-// torso part.
+// torso (its vertices along the trunk line).
 class Retargeter {
 public:
   // The reference's joints are found from `reference` (motion_joints) unless given. `stems`: legs the
@@ -145,7 +148,7 @@ private:
   };
   std::vector<Leg> legs_;
   Eigen::VectorXi face_bone_;
-  int root_node_ = 0, torso_part_ = 0;
+  int root_node_ = 0;
   Eigen::Vector2d root_target_ = Eigen::Vector2d::Zero(), root_reference_ = Eigen::Vector2d::Zero();
   Eigen::VectorXi root_vertices_, constrained_; // constrained_: the root's, then (feet) every leg's
   DeformationSolver solver_;
@@ -159,6 +162,7 @@ private:
   std::unique_ptr<FaceLocator> ref_faces_;               // the reference's base mesh, for point lookups
   Eigen::MatrixX2d RB_, TB_;                           // base node positions: reference (corrected), transfer skeleton
   std::vector<std::vector<BoneChange>> chord_changes_; // per frame, per chord
+  std::vector<Rigid2> torso_;                          // per frame, the reference torso's rigid motion
 };
 
 } // namespace retarget2d

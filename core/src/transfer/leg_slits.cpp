@@ -162,9 +162,6 @@ LegSlits leg_slits(const cv::Mat& mask, const Skeleton& s, const BodyPlan& plan,
     const int width = std::clamp(static_cast<int>(std::lround(0.08 * r_part)), 2, 6);
     if (!picture.empty()) line = along_strokes(mask, picture, line, r_part);
     cv::polylines(out.mask, line, false, cv::Scalar(255), width, cv::LINE_8);
-    // A rounded end (radius four slit widths), as a crack is stopped by drilling its tip: the triangles there
-    // need room to open (measured: the slit tips folded 3 to 6 triangles on the goat without it).
-    cv::circle(out.mask, line.back(), 4 * width, cv::Scalar(255), cv::FILLED);
     const auto id = [&](int i) { return s.nodes[static_cast<size_t>(i)].id; };
     out.stems.push_back({id(top), id(part), id(a[a.size() - 2 - shared]), id(b[b.size() - 2 - shared])});
   }

@@ -75,7 +75,7 @@ void sheet(const Retargeter& rt, const cv::Mat& texture, const Sequence* truth, 
     const Eigen::MatrixX2d V = rt.frame(t).V;
     Eigen::RowVector2d o;
     const cv::Mat c = canvas_for(V, o);
-    rows[1].push_back(render_slit(texture, V0, V.rowwise() - o, F, c.size(), 8, 2000));
+    rows[1].push_back(render_slit(texture, V0, V.rowwise() - o, F, c.size(), 8, 2000, rt.face_order()));
     if (truth) rows[2].push_back(flat(truth->frames[static_cast<size_t>(t)], GF, cv::Scalar(200, 120, 40, 255)));
   }
   std::vector<cv::Mat> all;
@@ -155,8 +155,10 @@ int main(int argc, char** argv) {
                   ref_animal + " (reference)");
         std::vector<Eigen::MatrixX2d> solved;
         for (int f = 0; f < rt.frames(); ++f) solved.push_back(rt.frame(f).V);
-        fig.add(strip(solved, [&](const Eigen::MatrixX2d& V,
-                                  cv::Size size) { return render_slit(t.image.bgra, V0, V, F, size, 8, 2000); }),
+        fig.add(strip(solved,
+                      [&](const Eigen::MatrixX2d& V, cv::Size size) {
+                        return render_slit(t.image.bgra, V0, V, F, size, 8, 2000, rt.face_order());
+                      }),
                 tgt_animal);
       }
       rt.set_transfer(Transfer::Feet);

@@ -118,7 +118,7 @@ RunReport write_run(const Retargeter& rt, const cv::Mat& texture, const std::str
     if (options.png) fs::create_directory(tmp.path / "frames");
     for (int t = 0; t < n; ++t) {
       const Eigen::MatrixX2d V = frames[static_cast<size_t>(t)].V.rowwise() - lo.transpose();
-      cv::Mat image = render_slit(texture, V0, V, F, canvas, options.grow, 0.01 * area);
+      cv::Mat image = render_slit(texture, V0, V, F, canvas, options.grow, 0.01 * area, rt.face_order());
       if (options.png) {
         char name[32];
         std::snprintf(name, sizeof name, "frame_%04d.png", t + 1);

@@ -110,7 +110,8 @@ void fill_small_holes(cv::Mat& bgra, double max_area) {
 }
 
 cv::Mat render_slit(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eigen::MatrixX2d& V,
-                    const Eigen::MatrixX3i& F, cv::Size canvas, double grow, double pinhole) {
+                    const Eigen::MatrixX3i& F, cv::Size canvas, double grow, double pinhole,
+                    const std::vector<int>& order) {
   Eigen::MatrixX2d T3(3 * F.rows(), 2), V3(3 * F.rows(), 2);
   Eigen::MatrixX3i F3(F.rows(), 3);
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
@@ -125,8 +126,8 @@ cv::Mat render_slit(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eig
       F3(f, k) = static_cast<int>(3 * f + k);
     }
   }
-  cv::Mat out = render_textured(texture, T3, V3, F3, canvas);
-  const cv::Mat top = render_textured(texture, T, V, F, canvas);
+  cv::Mat out = render_textured(texture, T3, V3, F3, canvas, order);
+  const cv::Mat top = render_textured(texture, T, V, F, canvas, order);
   for (int y = 0; y < out.rows; ++y)
     for (int x = 0; x < out.cols; ++x) {
       const cv::Vec4b a = top.at<cv::Vec4b>(y, x);

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <queue>
 #include <set>
 
@@ -347,6 +348,7 @@ void Retargeter::rematch() {
     for (const int foot : feet) {
       Leg leg;
       leg.foot = foot;
+      leg.front = std::find(plan.front_feet.begin(), plan.front_feet.end(), foot) != plan.front_feet.end();
       int n = foot;
       double length = 0;
       while (!on_trunk[static_cast<size_t>(n)] && in_bone[static_cast<size_t>(n)] >= 0) {
@@ -461,6 +463,7 @@ void Retargeter::rematch() {
   }
   smooth_face_bones();
   blend_weights();
+  draw_order();
 
   // The root's vertices: within the trunk's half-thickness of the root (at least three).
   const double r0 = std::max(T.nodes[static_cast<size_t>(root_node_)].radius, 1e-9);
@@ -493,6 +496,38 @@ void Retargeter::smooth_face_bones() {
     if (out == face_bone_) break;
     face_bone_ = out;
   }
+}
+
+void Retargeter::draw_order() {
+  // Of the two front (or hind) legs, the one with more of the drawing is the near one (the far leg shows
+  // only where the near leg and the body leave it uncovered): far legs first, the near ones last, so legs
+  // that cross in a frame overlap as they would.
+  std::vector<int> layer(static_cast<size_t>(F_.rows()), 1);
+  for (const bool front : {true, false}) {
+    std::vector<const Leg*> pair;
+    for (const Leg& leg : legs_)
+      if (leg.front == front) pair.push_back(&leg);
+    if (pair.size() != 2) continue;
+    std::vector<int> leg_of(transfer_skeleton_.bones.size(), -1), faces(2, 0);
+    for (int k = 0; k < 2; ++k)
+      for (const int b : pair[static_cast<size_t>(k)]->bones) leg_of[static_cast<size_t>(b)] = k;
+    // The bones the legs share (their top, where they hang from the same node) belong to neither.
+    for (const int b : pair[0]->bones)
+      if (std::find(pair[1]->bones.begin(), pair[1]->bones.end(), b) != pair[1]->bones.end())
+        leg_of[static_cast<size_t>(b)] = -1;
+    for (Eigen::Index f = 0; f < F_.rows(); ++f)
+      if (leg_of[static_cast<size_t>(face_bone_(f))] >= 0)
+        ++faces[static_cast<size_t>(leg_of[static_cast<size_t>(face_bone_(f))])];
+    const int near = faces[0] >= faces[1] ? 0 : 1;
+    for (Eigen::Index f = 0; f < F_.rows(); ++f) {
+      const int k = leg_of[static_cast<size_t>(face_bone_(f))];
+      if (k >= 0) layer[static_cast<size_t>(f)] = k == near ? 2 : 0;
+    }
+  }
+  draw_order_.resize(static_cast<size_t>(F_.rows()));
+  std::iota(draw_order_.begin(), draw_order_.end(), 0);
+  std::stable_sort(draw_order_.begin(), draw_order_.end(),
+                   [&](int a, int b) { return layer[static_cast<size_t>(a)] < layer[static_cast<size_t>(b)]; });
 }
 
 void Retargeter::blend_weights() {

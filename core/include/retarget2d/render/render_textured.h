@@ -26,7 +26,9 @@ void fill_small_holes(cv::Mat& bgra, double max_area);
 // about its centroid (texture and canvas alike, so each keeps its own affine map), then render_textured
 // over it, so slits that open only a little between overlapping legs show the legs' colours, not the
 // background; then fill_small_holes up to `pinhole` pixels for slits closed again.
-cv::Mat render_slit(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,
-                    cv::Size canvas, double grow, double pinhole);
+//   order  face indices back to front (empty: 0 .. #F-1), as render_textured's
+cv::Mat render_slit(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eigen::MatrixX2d& V,
+                    const Eigen::MatrixX3i& F, cv::Size canvas, double grow, double pinhole,
+                    const std::vector<int>& order = {});
 
 } // namespace retarget2d

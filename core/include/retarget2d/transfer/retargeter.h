@@ -113,6 +113,8 @@ public:
   const RetargetOptions& options() const { return options_; }
   // #F bone index per target face (into transfer_skeleton().bones).
   const Eigen::VectorXi& face_bones() const { return face_bone_; }
+  // The target's faces back to front: the far legs, the body, the near legs.
+  const std::vector<int>& face_order() const { return draw_order_; }
   double root_scale() const { return root_scale_; }
 
 private:
@@ -120,6 +122,7 @@ private:
   void factorise(); // the solver for the current root vertices
   void smooth_face_bones();
   void blend_weights();
+  void draw_order();
 
   Sequence reference_;
   MotionJoints joints_;
@@ -142,12 +145,14 @@ private:
   struct Leg {
     std::vector<int> bones; // from the trunk down to the foot
     int top = 0, foot = 0;  // target node indices
+    bool front = false;     // a front leg (else hind)
     int ref_top = 0, ref_foot = 0;
     double scale = 1;         // target leg length over the reference's
     Eigen::VectorXi vertices; // the foot's, held by foot placement's constraints
   };
   std::vector<Leg> legs_;
   Eigen::VectorXi face_bone_;
+  std::vector<int> draw_order_;
   int root_node_ = 0;
   Eigen::Vector2d root_target_ = Eigen::Vector2d::Zero(), root_reference_ = Eigen::Vector2d::Zero();
   Eigen::VectorXi root_vertices_, constrained_; // constrained_: the root's, then (feet) every leg's

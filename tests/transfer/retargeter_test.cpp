@@ -191,6 +191,23 @@ TEST(Retargeter, FootPlacementPutsTheFeetWhereTheReferencesAre) {
   EXPECT_LT(placed, 0.95 * rotations);
 }
 
+// The measured alternative: triangles following the bones the reference's near-rigid parts give them. It
+// moves some triangles to other bones and still folds none (it measures a little worse, so it is off).
+TEST(Retargeter, CarryingTheReferencesPartsIsAnOption) {
+  const Pair p = pair("horse", "deer", "gallop");
+  RetargetOptions o;
+  o.carry_parts = true;
+  const Retargeter nearest = retargeter(p), carried = retargeter(p, o);
+  const long moved = (nearest.face_bones().array() != carried.face_bones().array()).count();
+  const Sequence truth = test::sequence_of(p.truth);
+  const test::TransferScore a = test::score_transfer(nearest, &truth), b = test::score_transfer(carried, &truth);
+  std::printf("  horse onto deer: %ld of %ld triangles follow another bone; error %.2f against %.2f %%\n", moved,
+              static_cast<long>(carried.face_bones().size()), 100 * b.error, 100 * a.error);
+  EXPECT_GT(moved, 10);
+  EXPECT_EQ(b.flipped, 0);
+  EXPECT_GT(b.iou, b.static_iou + 0.1);
+}
+
 TEST(Retargeter, RefusesCharactersOfWildlyDifferentSizes) {
   const Pair p = pair("horse", "goat", "walk");
   Sequence scaled = test::sequence_of(p.reference);

@@ -219,6 +219,43 @@ void merge_duplicate_junctions(Graph& g, const SkeletonOptions& o) {
   }
 }
 
+// Nodes at one place are one node. A junction merged into its neighbour leaves the bones that left it
+// running side by side from the merged node along one path, and a later split puts a connection node on
+// each at the same point: twins of degree two where one junction of degree three should be (the GLID
+// deer's hip, its tail and hind leg each hanging from the chest). Fuses them, and drops a bone that now
+// repeats another between the same two nodes.
+void fuse_twin_nodes(Skeleton& s) {
+  std::map<int, int> into; // node id -> the id it is fused into
+  for (size_t i = 0; i < s.nodes.size(); ++i)
+    for (size_t j = 0; j < i; ++j) {
+      const double d = std::hypot(s.nodes[i].x - s.nodes[j].x, s.nodes[i].y - s.nodes[j].y);
+      if (d < 1e-6 * std::max(1.0, s.nodes[i].radius) && !into.count(s.nodes[j].id)) {
+        into[s.nodes[i].id] = s.nodes[j].id;
+        break;
+      }
+    }
+  if (into.empty()) return;
+  std::vector<Skeleton::Bone> bones;
+  for (auto b : s.bones) {
+    if (into.count(b.from)) b.from = into[b.from];
+    if (into.count(b.to)) b.to = into[b.to];
+    const bool repeated = std::any_of(bones.begin(), bones.end(), [&](const Skeleton::Bone& o) {
+      return (o.from == b.from && o.to == b.to) || (o.from == b.to && o.to == b.from);
+    });
+    if (b.from != b.to && !repeated) bones.push_back(b);
+  }
+  s.bones = bones;
+  std::vector<Skeleton::Node> nodes;
+  for (const auto& n : s.nodes)
+    if (!into.count(n.id)) nodes.push_back(n);
+  // Ids stay 0 .. #nodes-1 in order.
+  std::map<int, int> id;
+  for (size_t k = 0; k < nodes.size(); ++k) id[nodes[k].id] = static_cast<int>(k), nodes[k].id = static_cast<int>(k);
+  for (auto& b : bones) b.from = id.at(b.from), b.to = id.at(b.to);
+  for (size_t k = 0; k < bones.size(); ++k) bones[k].id = static_cast<int>(k);
+  s.nodes = nodes, s.bones = bones;
+}
+
 // True when the straight line from a to b stays inside the mask.
 bool chord_inside(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const cv::Mat& mask) {
   const int steps = static_cast<int>(std::ceil((b - a).norm())) + 1;
@@ -595,6 +632,7 @@ Skeleton skeleton_from_mask(const cv::Mat& input, const SkeletonOptions& o) {
     }
     s.bones.push_back(out);
   }
+  fuse_twin_nodes(s);
   label_by_circles(s, o.circle, h / scale);
   return s;
 }

@@ -218,10 +218,10 @@ TEST(Retargeter, RefusesCharactersOfWildlyDifferentSizes) {
   EXPECT_THROW(Retargeter(scaled, p.target.mesh.mesh, p.target.skeleton), InputError);
 }
 
-// Real data: the 2D horse gallop (Sumner and Popovic's, in ../shared/data) onto Sumner's camel drawing
-// gallops in phase; onto the GLID deer the skeleton stage merges its hip and chest junctions and the
-// match takes the neck for the trunk (issues 4 and 6), so only its figures are printed. Both videos play
-// back whole.
+// Real data: the 2D horse gallop (Sumner and Popovic's, in ../shared/data) onto Sumner's camel drawing and
+// onto the GLID deer (one front and one hind leg drawn): the matched feet move in phase with the horse's
+// and swing, few triangles turn over (thin tips bridged across notches: 18 and 25 in all 24 frames), and
+// both videos play back whole.
 TEST(Retargeter, RealGallopOntoTheCamelAndTheDeer) {
   RETARGET2D_SHARED_DATA_OR_SKIP(data);
   const Sequence gallop = read_sequence(data + "/motion/sumner_gallop_2d/horse");
@@ -235,12 +235,10 @@ TEST(Retargeter, RealGallopOntoTheCamelAndTheDeer) {
     std::printf("  horse gallop onto the %s: %d frames, %d triangles turned over in all (of %zu a frame), feet %d "
                 "in phase %.2f, swing %.2f\n",
                 name.c_str(), s.frames, s.flipped, rt.target().n_faces(), s.feet, s.feet_phase, s.feet_swing);
-    if (name == "camel") {
-      EXPECT_GE(s.feet, 4);
-      EXPECT_GT(s.feet_phase, 0.9);
-      EXPECT_GT(s.feet_swing, 0.5);
-      EXPECT_LT(s.flipped, static_cast<int>(rt.target().n_faces()) * s.frames / 1000);
-    }
+    EXPECT_GE(s.feet, name == "camel" ? 4 : 2);
+    EXPECT_GT(s.feet_phase, 0.9);
+    EXPECT_GT(s.feet_swing, 0.5);
+    EXPECT_LT(s.flipped, static_cast<int>(rt.target().n_faces()) * s.frames / 1000);
     test::TempDir tmp;
     const auto r = test::run_cli("run --reference '" + data + "/motion/sumner_gallop_2d/horse' --target '" + data +
                                  path + "' -o " + tmp.file("out") + " --formats mp4");

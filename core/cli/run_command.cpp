@@ -10,6 +10,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -86,7 +87,19 @@ int run_command(const RunArgs& args) {
     rethrow_with_file(args.reference, e);
   }
   const double joints_s = since(t);
-  if (!args.pairs.empty()) options.match.fixed = read_pairs(args.pairs, joints.corrected.skeleton, target.skeleton);
+  if (!args.pairs.empty()) {
+    options.match.fixed = read_pairs(args.pairs, joints.corrected.skeleton, target.skeleton);
+    // Checked here so the error names the pairs file, not the target.
+    for (const auto& [r, t] : options.match.fixed) {
+      const auto has = [](const Skeleton& s, int id) {
+        return std::any_of(s.nodes.begin(), s.nodes.end(), [&](const Skeleton::Node& n) { return n.id == id; });
+      };
+      if (!has(joints.corrected.skeleton, r))
+        throw InputError(args.pairs + ": pairs: the reference has no node " + std::to_string(r));
+      if (!has(target.skeleton, t))
+        throw InputError(args.pairs + ": pairs: the target has no node " + std::to_string(t));
+    }
+  }
 
   t = std::chrono::steady_clock::now();
   std::unique_ptr<Retargeter> rt;

@@ -85,6 +85,9 @@ TEST(CliRun, BadInputIsExitCodeTwoWithNoOutdir) {
   expect_refused(ref + camel + " --beta two", "--beta two: must be one, alpha or a positive number");
   expect_refused(ref + camel + " --beta -1", "--beta -1");
   expect_refused(ref + camel + " --formats obj,avi", "unknown format 'avi'");
+  std::ofstream(in.file("pairs.json")) << R"({"pairs": [{"reference": 9999, "target": 0}]})";
+  expect_refused(ref + camel + " --pairs " + in.file("pairs.json"),
+                 "pairs.json: pairs: the reference has no node 9999");
   // A target that cannot be matched: a plain disc has no limbs.
   cv::Mat disc(400, 400, CV_8UC4, cv::Scalar(0, 0, 0, 0));
   cv::circle(disc, {200, 200}, 150, cv::Scalar(40, 40, 40, 255), cv::FILLED);

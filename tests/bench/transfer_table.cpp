@@ -19,6 +19,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -194,5 +195,24 @@ int main(int argc, char** argv) {
     rt.set_transfer(Transfer::Feet);
     row(name + "(feet)", rt, nullptr, t.image.bgra);
   }
+  // Robustness: the project's horse gallop onto every MPEG-7 silhouette (no truth, no drawing): each run
+  // completes; how many triangles turn over, and whether the matched feet move in phase.
+  const Motion horse = make_motion("horse", "gallop");
+  const Sequence reference = test::sequence_of(horse);
+  const MotionJoints horse_joints = motion_joints(reference);
+  std::vector<int> flips;
+  int in_phase = 0, runs = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(*data + "/silhouettes/mpeg7")) {
+    if (entry.path().extension() != ".gif") continue;
+    const Target t = target_of(read_image(entry.path().string()), entry.path().filename().string());
+    const Retargeter rt(reference, t.character.mesh.mesh, t.character.skeleton, {}, &horse_joints, t.character.stems);
+    const test::TransferScore s = test::score_transfer(rt, nullptr);
+    flips.push_back(s.flipped), in_phase += s.feet_phase > 0.9, ++runs;
+  }
+  std::sort(flips.begin(), flips.end());
+  if (runs > 0)
+    std::printf("horse gallop onto %d MPEG-7 silhouettes: all complete; turned triangles over 24 frames: none on %ld, "
+                "median %d, most %d; feet in phase (> 0.9) on %d\n",
+                runs, std::count(flips.begin(), flips.end(), 0), flips[flips.size() / 2], flips.back(), in_phase);
   return 0;
 }

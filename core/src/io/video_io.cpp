@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -64,47 +65,65 @@ void write_gif(const std::vector<cv::Mat>& frames, const std::string& path, doub
     if (!gif) throw InputError(path + ": cannot be written (" + GifErrorString(error) + ")");
     const auto fail = [&](const char* what) { throw std::runtime_error(path + ": " + what); };
     const int w = frames[0].cols, h = frames[0].rows;
+    // One palette for the whole animation, so colours do not shimmer from frame to frame: 255 colours
+    // quantised from a sample of every frame's opaque pixels (index 255 is transparency), each pixel then
+    // mapped through a table of the nearest entry for 32 levels a channel.
+    std::vector<GifByteType> sr, sg, sb;
+    const size_t pixels = frames.size() * static_cast<size_t>(w) * static_cast<size_t>(h);
+    const size_t stride = std::max<size_t>(1, pixels / 262144);
+    size_t counter = 0;
+    for (const cv::Mat& f : frames)
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+          if (const cv::Vec4b p = f.at<cv::Vec4b>(y, x); p[3] >= 128 && counter++ % stride == 0)
+            sb.push_back(p[0]), sg.push_back(p[1]), sr.push_back(p[2]);
+    if (sr.empty()) sr = sg = sb = {0};
+    int colours = 255;
+    GifColorType palette[256] = {};
+    std::vector<GifByteType> sample_index(sr.size());
+    if (GifQuantizeBuffer(static_cast<unsigned>(sr.size()), 1, &colours, sr.data(), sg.data(), sb.data(),
+                          sample_index.data(), palette) == GIF_ERROR)
+      fail("colour quantisation");
+    std::vector<GifByteType> nearest(32 * 32 * 32);
+    for (int c = 0; c < 32 * 32 * 32; ++c) {
+      const int r = (c >> 10) * 8 + 4, g = ((c >> 5) & 31) * 8 + 4, b = (c & 31) * 8 + 4;
+      int best = 0, best_d = std::numeric_limits<int>::max();
+      for (int k = 0; k < std::min(colours, 255); ++k) {
+        const int dr = r - palette[k].Red, dg = g - palette[k].Green, db = b - palette[k].Blue;
+        if (const int d = dr * dr + dg * dg + db * db; d < best_d) best_d = d, best = k;
+      }
+      nearest[static_cast<size_t>(c)] = static_cast<GifByteType>(best);
+    }
+    ColorMapObject* map = GifMakeMapObject(256, palette);
     EGifSetGifVersion(gif, true);
-    if (EGifPutScreenDesc(gif, w, h, 8, 0, nullptr) == GIF_ERROR) fail("screen descriptor");
+    const bool screen = EGifPutScreenDesc(gif, w, h, 8, 0, map) != GIF_ERROR;
+    GifFreeMapObject(map);
+    if (!screen) fail("screen descriptor");
     // Loop forever (the Netscape application extension).
     unsigned char loop[3] = {1, 0, 0};
     if (EGifPutExtensionLeader(gif, APPLICATION_EXT_FUNC_CODE) == GIF_ERROR ||
         EGifPutExtensionBlock(gif, 11, "NETSCAPE2.0") == GIF_ERROR ||
         EGifPutExtensionBlock(gif, 3, loop) == GIF_ERROR || EGifPutExtensionTrailer(gif) == GIF_ERROR)
       fail("loop extension");
-    std::vector<GifByteType> r(static_cast<size_t>(w) * static_cast<size_t>(h)), g(r.size()), b(r.size()),
-        index(r.size());
+    std::vector<GifByteType> index(static_cast<size_t>(w));
     for (const cv::Mat& f : frames) {
-      // 255 colours from the frame's opaque pixels, index 255 for transparency.
-      size_t i = 0;
-      for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x, ++i) {
-          const cv::Vec4b p = f.at<cv::Vec4b>(y, x);
-          b[i] = p[0], g[i] = p[1], r[i] = p[2];
-        }
-      int colours = 255;
-      GifColorType palette[256] = {};
-      if (GifQuantizeBuffer(static_cast<unsigned>(w), static_cast<unsigned>(h), &colours, r.data(), g.data(), b.data(),
-                            index.data(), palette) == GIF_ERROR)
-        fail("colour quantisation");
-      i = 0;
-      for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x, ++i)
-          if (f.at<cv::Vec4b>(y, x)[3] < 128) index[i] = 255;
-      ColorMapObject* map = GifMakeMapObject(256, palette);
       GraphicsControlBlock gcb{};
       gcb.DisposalMode = DISPOSE_BACKGROUND;
       gcb.DelayTime = std::max(1, static_cast<int>(std::lround(100.0 / fps)));
       gcb.TransparentColor = 255;
       GifByteType ext[4];
       const size_t n = EGifGCBToExtension(&gcb, ext);
-      const bool ok = EGifPutExtension(gif, GRAPHICS_EXT_FUNC_CODE, static_cast<int>(n), ext) != GIF_ERROR &&
-                      EGifPutImageDesc(gif, 0, 0, w, h, false, map) != GIF_ERROR;
-      GifFreeMapObject(map);
-      if (!ok) fail("frame header");
-      for (int y = 0; y < h; ++y)
-        if (EGifPutLine(gif, index.data() + static_cast<size_t>(y) * static_cast<size_t>(w), w) == GIF_ERROR)
-          fail("pixels");
+      if (EGifPutExtension(gif, GRAPHICS_EXT_FUNC_CODE, static_cast<int>(n), ext) == GIF_ERROR ||
+          EGifPutImageDesc(gif, 0, 0, w, h, false, nullptr) == GIF_ERROR)
+        fail("frame header");
+      for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+          const cv::Vec4b p = f.at<cv::Vec4b>(y, x);
+          index[static_cast<size_t>(x)] =
+              p[3] < 128 ? 255 : nearest[static_cast<size_t>((p[2] >> 3) << 10 | (p[1] >> 3) << 5 | p[0] >> 3)];
+        }
+        if (EGifPutLine(gif, index.data(), w) == GIF_ERROR) fail("pixels");
+      }
     }
     if (EGifCloseFile(owner.release(), &error) == GIF_ERROR)
       throw std::runtime_error(path + ": " + GifErrorString(error));

@@ -12,8 +12,8 @@ namespace retarget2d {
 //   frames  all the same size, BGRA (CV_8UC4)
 void write_mp4(const std::vector<cv::Mat>& frames, const std::string& path, double fps = 24);
 
-// Writes frames as a looping animated GIF (giflib), each frame with its own 256-colour palette and a
-// transparent background, whole or not at all. Throws InputError when the path cannot be written.
+// Writes frames as a looping animated GIF (giflib), one 255-colour palette for every frame (so colours do
+// not shimmer) and a transparent background, whole or not at all. Throws InputError when the path cannot be written.
 void write_gif(const std::vector<cv::Mat>& frames, const std::string& path, double fps = 24);
 
 // A BGRA image composited over an opaque background colour (BGR).

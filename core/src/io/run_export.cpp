@@ -6,6 +6,7 @@
 #include "retarget2d/io/sequence_io.h"
 #include "retarget2d/io/text_file.h"
 #include "retarget2d/io/video_io.h"
+#include "retarget2d/mesh/cotan_laplacian.h"
 #include "retarget2d/mesh/mesh_mask.h"
 #include "retarget2d/render/contact_sheet.h"
 #include "retarget2d/render/match_overlay.h"
@@ -105,12 +106,7 @@ RunReport write_run(const Retargeter& rt, const cv::Mat& texture, const std::str
       hi = hi.cwiseMax(f.V.colwise().maxCoeff().transpose());
     }
     const double margin = 0.02 * (hi - lo).maxCoeff();
-    double area = 0;
-    for (Eigen::Index f = 0; f < F.rows(); ++f) {
-      const Eigen::Vector2d a = (V0.row(F(f, 1)) - V0.row(F(f, 0))).transpose(),
-                            b = (V0.row(F(f, 2)) - V0.row(F(f, 0))).transpose();
-      area += 0.5 * std::abs(a.x() * b.y() - a.y() * b.x());
-    }
+    const double area = signed_areas(V0, F).cwiseAbs().sum();
     lo.array() -= margin, hi.array() += margin;
     // Even sides: video encoders want them.
     const cv::Size canvas(2 * static_cast<int>(std::ceil((hi.x() - lo.x()) / 2)),

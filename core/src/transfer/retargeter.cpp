@@ -42,16 +42,6 @@ Eigen::MatrixX2d node_positions(const Skeleton& s) {
   return P;
 }
 
-double area(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F) {
-  double a = 0;
-  for (Eigen::Index f = 0; f < F.rows(); ++f) {
-    const Eigen::Vector2d u = (V.row(F(f, 1)) - V.row(F(f, 0))).transpose(),
-                          v = (V.row(F(f, 2)) - V.row(F(f, 0))).transpose();
-    a += 0.5 * std::abs(u.x() * v.y() - u.y() * v.x());
-  }
-  return a;
-}
-
 // A polyline with its half-thickness, walked by arc length.
 struct Polyline {
   std::vector<Eigen::Vector2d> p;
@@ -119,9 +109,9 @@ Retargeter::Retargeter(Sequence reference, Mesh target, Skeleton target_skeleton
   if (joints_.corrected.skeleton.nodes.empty()) throw InputError("the reference has no skeleton");
   if (target_skeleton_.nodes.empty() || target_skeleton_.bones.empty())
     throw InputError("the target's skeleton has no bone");
-  Eigen::MatrixX2d RV;
-  Eigen::MatrixX3i RF;
-  mesh_to_matrices(reference_.base, RV, RF);
+  mesh_to_matrices(reference_.base, RV_, RF_);
+  const Eigen::MatrixX2d& RV = RV_;
+  const Eigen::MatrixX3i& RF = RF_;
   const auto members = part_vertices(RF, joints_.parts, RV.rows());
   for (const auto& frame : reference_.frames) part_motion_.push_back(part_motions(RV, members, frame));
   mesh_to_matrices(target_, V0_, F_);
@@ -146,7 +136,7 @@ Retargeter::Retargeter(Sequence reference, Mesh target, Skeleton target_skeleton
     face_next_[static_cast<size_t>(edges.faces(e, 0))].push_back(edges.faces(e, 1));
     face_next_[static_cast<size_t>(edges.faces(e, 1))].push_back(edges.faces(e, 0));
   }
-  const double ra = area(RV, RF), ta = area(V0_, F_);
+  const double ra = signed_areas(RV, RF).cwiseAbs().sum(), ta = area_.sum();
   // Characters of wildly different sizes are a units mistake (one in pixels, one in metres), not a pair.
   if (!(ra > 0) || !(ta > 0) || std::sqrt(std::max(ra, ta) / std::min(ra, ta)) > 20)
     throw InputError("the reference and the target differ in size by more than 20 times (" +
@@ -248,9 +238,7 @@ void Retargeter::rematch() {
   // the trunk's half-thickness), which moves as the body does; the near-rigid part at the trunk's middle
   // when too few vertices lie there. Measured against that part alone: gallop errors 0.1 to 0.5 % lower.
   {
-    Eigen::MatrixX2d RV;
-    Eigen::MatrixX3i RF;
-    mesh_to_matrices(reference_.base, RV, RF);
+    const Eigen::MatrixX2d& RV = RV_;
     std::vector<int> band;
     for (Eigen::Index v = 0; v < RV.rows(); ++v) {
       const Eigen::Vector2d q = RV.row(v).transpose();

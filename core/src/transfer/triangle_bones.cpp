@@ -64,13 +64,20 @@ TriangleBones triangle_bones(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& 
     }
   }
 
+  // Arc length from each bone's `from` node to each of its path points.
+  std::vector<std::vector<double>> arc(skeleton.bones.size());
+  for (size_t b = 0; b < skeleton.bones.size(); ++b) {
+    const auto& path = skeleton.bones[b].path;
+    arc[b].assign(static_cast<size_t>(path.rows()), 0.0);
+    for (Eigen::Index i = 1; i < path.rows(); ++i)
+      arc[b][static_cast<size_t>(i)] = arc[b][static_cast<size_t>(i - 1)] + (path.row(i) - path.row(i - 1)).norm();
+  }
   for (Eigen::Index f = 0; f < nf; ++f) {
     const auto [b, p] = origin[static_cast<size_t>(f)];
     if (b < 0) continue;
     const Skeleton::Bone& bone = skeleton.bones[static_cast<size_t>(b)];
     const auto& path = bone.path;
-    double along = 0;
-    for (int i = 1; i <= p; ++i) along += (path.row(i) - path.row(i - 1)).norm();
+    const double along = arc[static_cast<size_t>(b)][static_cast<size_t>(p)];
     const Eigen::Index i0 = std::max<Eigen::Index>(p - 1, 0), i1 = std::min<Eigen::Index>(p + 1, path.rows() - 1);
     Eigen::Vector2d tangent = (path.row(i1) - path.row(i0)).transpose();
     if (tangent.norm() > 0) tangent.normalize();

@@ -166,6 +166,8 @@ private:
   TriangleBones near_;                                   // nearest transfer bone inside the shape, per face
   std::unique_ptr<FaceLocator> ref_faces_;               // the reference's base mesh, for point lookups
   Eigen::MatrixX2d RB_, TB_;                           // base node positions: reference (corrected), transfer skeleton
+  Eigen::MatrixX2d RV_;                                // the reference's base mesh: #V by 2 positions,
+  Eigen::MatrixX3i RF_;                                //   #F by 3 faces
   std::vector<std::vector<BoneChange>> chord_changes_; // per frame, per chord
   std::vector<Rigid2> torso_;                          // per frame, the reference torso's rigid motion
 };

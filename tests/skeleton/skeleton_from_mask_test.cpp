@@ -127,7 +127,7 @@ TEST(SkeletonFromMask, LegsComeOutAsBranchesWithAConnectionNodeAtTheKnee) {
       }
     }
   std::cout << "legs with a connection node below their junction: " << with_knee << "/" << legs << "\n";
-  // Measured 83/99: bends (hocks) and thickness kinks (the knees of straight legs).
+  // Measured 99/115: bends (hocks) and thickness kinks (the knees of straight legs).
   EXPECT_GE(static_cast<double>(with_knee) / legs, 0.75);
 }
 
@@ -176,7 +176,7 @@ TEST(SkeletonFromMask, HalfAndDoubleResolutionGiveNearlyTheSameGraph) {
     stable += worst <= 2, ++total;
     EXPECT_LE(worst, 3) << animal;
   }
-  // Measured: all 8 within 2 nodes, 5 identical (the issue asks for all 8 identical; see the README).
+  // Measured: all 8 within 2 nodes, 3 identical (the issue asks for all 8 identical; see the README).
   EXPECT_GE(stable, 7) << "characters whose node counts differ by 2 or less across half, full and double size";
 }
 

@@ -198,9 +198,11 @@ BodyPlan body_plan(const Skeleton& s) {
     const Limb& l = limbs[i];
     return !leg[i] && l.length >= 3 * l.r && (at_b ? along(l.end) > 0.75 : along(l.end) < 0.25);
   };
-  auto bulk = [&](size_t i) { return limbs[i].length * limbs[i].r * limbs[i].r; };
+  // Thickness counts thrice: a long, thick tail (a panther's) may be as long and as heavy as a neck and head
+  // by length * r^2, and the two then tie on noise (one connection node more or less on the tail).
+  auto bulk = [&](size_t i) { return limbs[i].length * std::pow(limbs[i].r, 3); };
 
-  // Head against tail: at each end of the trunk, the biggest limb beyond it by length * r^2 (neck and head
+  // Head against tail: at each end of the trunk, the biggest limb beyond it by length * r^3 (neck and head
   // are thicker than a tail) times how far it stands out; the head side is the front.
   // Only limbs that stand out past the trunk's end by 0.15 trunk lengths, and by more than 1.5 times their
   // own thickness, count here: the corner of a round rump does not, a neck and head does.

@@ -494,13 +494,29 @@ void split_at_bends(Graph& g, double bend, double circle) {
 // `kink`, or the branch is longer than `limb` times its median r (a limb has a knee even where it is
 // drawn straight and even), a connection node goes there. No cut inside a node's label circle.
 void split_at_kinks(Graph& g, double kink, double limb, double circle) {
-  const size_t count = g.bones.size();
-  for (size_t i = 0; i < count; ++i) {
+  // Every bone of an end chain (from a junction through connection nodes to an end), each oriented away
+  // from the junction: the bend split may already have cut a limb at its fetlock or hock, leaving the
+  // long bone above it, where the knee is, no longer an end branch.
+  struct Limb {
+    int bone, up; // the node it leaves towards the tip
+    bool tip;     // the chain's last bone
+  };
+  std::vector<Limb> limbs;
+  for (size_t n = 0; n < g.nodes.size(); ++n) {
+    if (!g.nodes[n].alive || g.degree(static_cast<int>(n)) != 1) continue;
+    int at = static_cast<int>(n), bone = g.at(at)[0];
+    for (size_t steps = 0; steps < g.bones.size(); ++steps) {
+      const int up = g.bones[bone].a == at ? g.bones[bone].b : g.bones[bone].a;
+      if (up == static_cast<int>(n)) break; // a lone loop
+      limbs.push_back({bone, up, at == static_cast<int>(n)});
+      const auto next = g.at(up);
+      if (next.size() != 2 || g.degree(up) != 2) break;
+      bone = next[0] == bone ? next[1] : next[0], at = up;
+    }
+  }
+  for (const auto& [i, up, tip] : limbs) {
     if (!g.bones[i].alive || g.bones[i].a == g.bones[i].b) continue;
-    const int da = g.degree(g.bones[i].a), db = g.degree(g.bones[i].b);
-    if (da != 1 && db != 1) continue;
-    // From the junction (or the other end of a lone bone) to the tip.
-    const Graph::Bone b = g.from(static_cast<int>(i), da == 1 ? g.bones[i].b : g.bones[i].a);
+    const Graph::Bone b = g.from(i, up);
     const size_t m = b.path.size();
     std::vector<double> arc(m, 0.0);
     for (size_t k = 1; k < m; ++k) arc[k] = arc[k - 1] + (b.path[k] - b.path[k - 1]).norm();
@@ -536,7 +552,10 @@ void split_at_kinks(Graph& g, double kink, double limb, double circle) {
       const double e = fit(lo, k + 1, s1) + fit(k, m, s2);
       if (e < best) best = e, at = k, best_slopes = std::abs(s1 - s2);
     }
-    if (at == 0 || (best_slopes <= kink && arc.back() - arc[lo] <= limb * median)) continue;
+    // Above a fetlock or hock only a long bone has a knee to find: a kink alone there is more often the
+    // thickness of a tail or a neck wavering.
+    const bool long_bone = arc.back() - arc[lo] > limb * median;
+    if (at == 0 || !(long_bone || (tip && best_slopes > kink))) continue;
     g.bones[i].alive = false;
     const int c = static_cast<int>(g.nodes.size());
     g.nodes.push_back({b.path[at], b.r[at], true});

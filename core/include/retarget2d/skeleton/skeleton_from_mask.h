@@ -33,9 +33,10 @@ struct SkeletonOptions {
   // A limb whose thickness profile changes slope by more than this (r per unit length) gets a connection
   // node there: the knee of a straight leg. 0 turns it off.
   double kink = 0.08;
-  // An end branch longer than this many times its median r (past where it leaves the body) gets a
-  // connection node at its best thickness breakpoint even when the kink is weak: a limb drawn straight
-  // and even still has a knee. 0 turns it off.
+  // A bone between a junction and an end (the end branch, or a bone above a connection node on it) longer
+  // than this many times its median r (past where it leaves the body) gets a connection node at its best
+  // thickness breakpoint even when the kink is weak: a limb drawn straight and even still has a knee. 0
+  // turns it off.
   double limb = 6;
   // The label circle: this many r around a node (method 2.1).
   double circle = 1.5;

@@ -9,6 +9,7 @@ add_library(retarget2d_core
   src/mesh/mesh_from_image.cpp
   src/mesh/cotan_laplacian.cpp
   src/mesh/mesh_mask.cpp
+  src/mesh/untangle.cpp
   src/io/atomic_file.cpp
   src/io/mesh_io.cpp
   src/io/image_io.cpp

@@ -220,8 +220,8 @@ TEST(Retargeter, RefusesCharactersOfWildlyDifferentSizes) {
 
 // Real data: the 2D horse gallop (Sumner and Popovic's, in ../shared/data) onto Sumner's camel drawing and
 // onto the GLID deer (one front and one hind leg drawn): the matched feet move in phase with the horse's
-// and swing, few triangles turn over (thin tips bridged across notches: 18 and 25 in all 24 frames), and
-// both videos play back whole.
+// and swing, no triangle is left turned over (the untangling turns back the ones crushed at the notches the
+// legs swing into: 9 on the camel, 16 on the deer), and both videos play back whole.
 TEST(Retargeter, RealGallopOntoTheCamelAndTheDeer) {
   RETARGET2D_SHARED_DATA_OR_SKIP(data);
   const Sequence gallop = read_sequence(data + "/motion/sumner_gallop_2d/horse");
@@ -238,7 +238,7 @@ TEST(Retargeter, RealGallopOntoTheCamelAndTheDeer) {
     EXPECT_GE(s.feet, name == "camel" ? 4 : 2);
     EXPECT_GT(s.feet_phase, 0.9);
     EXPECT_GT(s.feet_swing, 0.5);
-    EXPECT_LT(s.flipped, static_cast<int>(rt.target().n_faces()) * s.frames / 1000);
+    EXPECT_EQ(s.flipped, 0);
     test::TempDir tmp;
     const auto r = test::run_cli("run --reference '" + data + "/motion/sumner_gallop_2d/horse' --target '" + data +
                                  path + "' -o " + tmp.file("out") + " --formats mp4");

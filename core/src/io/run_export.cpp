@@ -79,8 +79,11 @@ RunReport write_run(const Retargeter& rt, const cv::Mat& texture, const std::str
     const RetargetFrame& f = frames[static_cast<size_t>(t)];
     report.flipped += f.flipped;
     report.solve_ms += f.solve_ms / n;
-    per_frame.push_back(
-        {{"frame", t + 1}, {"flipped_triangles", f.flipped}, {"energy", f.energy}, {"solve_ms", f.solve_ms}});
+    per_frame.push_back({{"frame", t + 1},
+                         {"flipped_triangles", f.flipped},
+                         {"untangled_triangles", f.untangled},
+                         {"energy", f.energy},
+                         {"solve_ms", f.solve_ms}});
   }
 
   start = std::chrono::steady_clock::now();

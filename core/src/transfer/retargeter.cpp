@@ -6,6 +6,7 @@
 #include "retarget2d/matching/skeleton_graph.h"
 #include "retarget2d/mesh/cotan_laplacian.h"
 #include "retarget2d/mesh/face_locator.h"
+#include "retarget2d/mesh/untangle.h"
 #include "retarget2d/motion/deformation_gradients.h"
 #include "retarget2d/motion/motion_distance.h"
 
@@ -639,6 +640,10 @@ RetargetFrame Retargeter::frame(int t) const {
     out.flipped = static_cast<int>(turned.size());
     if (turned.empty() || round >= options_.repairs) {
       out.energy = (area_.asDiagonal() * (D - target).rowwise().squaredNorm().matrix()).sum();
+      if (!turned.empty() && options_.untangle > 0) {
+        const int left = untangle(out.V, F_, V0_, options_.untangle);
+        out.untangled = out.flipped - left, out.flipped = left;
+      }
       break;
     }
     std::vector<bool> region(static_cast<size_t>(F_.rows()), false);

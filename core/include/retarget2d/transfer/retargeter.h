@@ -55,15 +55,19 @@ struct RetargetOptions {
   // Frames with a triangle turned over are solved again, up to this many times, with the matrices around
   // such triangles relaxed to their neighbourhood's mean (0: never).
   int repairs = 8;
+  // Then, where triangles are still turned over (crushed past flat at a notch a joint bends into), their
+  // vertices are moved locally until none is (untangle), in at most this many sweeps (0: never).
+  int untangle = 16;
 };
 
 // One retargeted frame.
 struct RetargetFrame {
   Eigen::MatrixX2d V;     // #V by 2 target vertex positions
   Eigen::MatrixX2d nodes; // #nodes by 2 transfer skeleton nodes, chained from the root
-  int flipped = 0;        // triangles whose orientation turned over (after the repairs)
+  int flipped = 0;        // triangles whose orientation turned over (after the repairs and the untangling)
+  int untangled = 0;      // triangles the untangling turned back
   double energy = 0;      // the solve's residual, sum area ||D - G||^2 (pixels^2; G as the last repair relaxed it)
-  double solve_ms = 0;    // the solves with their flip checks (each repair's too)
+  double solve_ms = 0;    // the solves with their flip checks (each repair's too) and the untangling
 };
 
 // The whole transfer (method 3 and 4), built once from a reference sequence and a target and shared by the

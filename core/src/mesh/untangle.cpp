@@ -1,0 +1,83 @@
+#include "retarget2d/mesh/untangle.h"
+
+#include "retarget2d/mesh/cotan_laplacian.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <utility>
+#include <vector>
+
+namespace retarget2d {
+
+int untangle(Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& V0, int sweeps) {
+  const Eigen::VectorXd rest = signed_areas(V0, F);
+  // Area now over area at rest: positive where the triangle keeps its orientation.
+  auto ratio = [&](Eigen::Index f) {
+    const Eigen::RowVector2d a = V.row(F(f, 1)) - V.row(F(f, 0)), b = V.row(F(f, 2)) - V.row(F(f, 0));
+    return 0.5 * (a.x() * b.y() - a.y() * b.x()) / rest(f);
+  };
+  auto turned = [&] {
+    std::vector<Eigen::Index> out;
+    for (Eigen::Index f = 0; f < F.rows(); ++f)
+      if (!(ratio(f) > 0)) out.push_back(f);
+    return out;
+  };
+  std::vector<Eigen::Index> bad = turned();
+  if (bad.empty()) return 0;
+  std::vector<std::vector<Eigen::Index>> faces(static_cast<size_t>(V.rows()));
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) faces[static_cast<size_t>(F(f, k))].push_back(f);
+  // (triangles turned over, the least ratio) around v: lexicographically better is fewer, then less crushed.
+  auto state = [&](int v) {
+    int count = 0;
+    double least = INFINITY;
+    for (const Eigen::Index f : faces[static_cast<size_t>(v)]) {
+      const double r = ratio(f);
+      count += !(r > 0), least = std::min(least, r);
+    }
+    return std::make_pair(count, least);
+  };
+  for (int sweep = 0; sweep < sweeps && !bad.empty(); ++sweep) {
+    std::set<int> moving;
+    for (const Eigen::Index f : bad)
+      for (int k = 0; k < 3; ++k) moving.insert(F(f, k));
+    if (sweep >= 2) {
+      std::set<int> ring = moving;
+      for (const int v : moving)
+        for (const Eigen::Index f : faces[static_cast<size_t>(v)])
+          for (int k = 0; k < 3; ++k) ring.insert(F(f, k));
+      moving.swap(ring);
+    }
+    for (const int v : moving) {
+      std::set<int> next;
+      for (const Eigen::Index f : faces[static_cast<size_t>(v)])
+        for (int k = 0; k < 3; ++k)
+          if (F(f, k) != v) next.insert(F(f, k));
+      Eigen::RowVector2d mean = Eigen::RowVector2d::Zero(), mean0 = Eigen::RowVector2d::Zero();
+      for (const int u : next) mean += V.row(u), mean0 += V0.row(u);
+      mean /= static_cast<double>(next.size()), mean0 /= static_cast<double>(next.size());
+      // The rotation that best carries the neighbours' rest positions onto their present ones (2D Procrustes).
+      Eigen::Matrix2d H = Eigen::Matrix2d::Zero();
+      for (const int u : next) H += (V0.row(u) - mean0).transpose() * (V.row(u) - mean);
+      const double angle = std::atan2(H(0, 1) - H(1, 0), H(0, 0) + H(1, 1));
+      Eigen::Matrix2d R;
+      R << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
+      const Eigen::RowVector2d fit = mean + (V0.row(v) - mean0) * R.transpose();
+      const Eigen::RowVector2d from = V.row(v);
+      auto best = state(v);
+      Eigen::RowVector2d to = from;
+      for (const Eigen::RowVector2d& goal : {mean, fit})
+        for (const double t : {1.0, 0.75, 0.5, 0.25, 0.125}) {
+          V.row(v) = from + t * (goal - from);
+          const auto s = state(v);
+          if (s.first < best.first || (s.first == best.first && s.second > best.second)) best = s, to = V.row(v);
+        }
+      V.row(v) = to;
+    }
+    bad = turned();
+  }
+  return static_cast<int>(bad.size());
+}
+
+} // namespace retarget2d

@@ -7,6 +7,7 @@
 //   match_table [DATA]
 #include "retarget2d/image/foreground_mask.h"
 #include "retarget2d/image/read_image.h"
+#include "retarget2d/matching/body_plan.h"
 #include "retarget2d/matching/match_skeletons.h"
 #include "retarget2d/matching/paper_matcher.h"
 #include "retarget2d/render/contact_sheet.h"
@@ -108,6 +109,26 @@ std::pair<int, int> score(const SkeletonMatch& m, const Side& ref, const Side& t
   return {right, reach};
 }
 
+// Body-plan tips right (the matcher's first step): each landmark's tip of the same kind in the plan (the
+// head tip, the tail tip, one of the front or hind feet) within 8 % of the size.
+std::pair<int, int> plan_tips(const Side& side) {
+  const BodyPlan plan = body_plan(side.skeleton);
+  auto near = [&](int n, const Eigen::Vector2d& p) {
+    return n >= 0 &&
+           (Eigen::Vector2d(side.skeleton.nodes[static_cast<size_t>(n)].x, side.skeleton.nodes[static_cast<size_t>(n)].y) - p)
+                   .norm() < 0.08 * side.size;
+  };
+  int right = 0, total = 0;
+  for (const auto& [kind, p] : side.marks.items) {
+    const std::vector<int> tips = kind == "head"    ? std::vector<int>{plan.head_tip}
+                                  : kind == "tail"  ? std::vector<int>{plan.tail_tip}
+                                  : kind == "front" ? plan.front_feet
+                                                    : plan.hind_feet;
+    right += std::any_of(tips.begin(), tips.end(), [&](int n) { return near(n, p); }), ++total;
+  }
+  return {right, total};
+}
+
 double match_ms = 0;
 int matches = 0;
 
@@ -193,6 +214,15 @@ int main(int argc, char** argv) {
     }
   std::printf("%-53s %2d default matcher %5.1f %% (%d/%d)\n\n", "randomised pairs", random.reach,
               random.reach ? 100.0 * random.right[3] / random.reach : 0.0, random.right[3], random.reach);
+  // The body plan alone, on every animal with seeds 0 to 15 (the matcher's first step; a match needs both
+  // plans right).
+  std::pair<int, int> tips{0, 0};
+  for (const std::string& animal : animal_names())
+    for (unsigned seed = 0; seed < 16; ++seed) {
+      const auto [r, n] = plan_tips(drawn(animal, seed));
+      tips.first += r, tips.second += n;
+    }
+  std::printf("body-plan tips right: %d/%d (8 animals, seeds 0 to 15)\n", tips.first, tips.second);
   if (!found) {
     std::printf("public pairs: skipped (no ../shared/data)\n");
     return 0;
@@ -223,6 +253,12 @@ int main(int argc, char** argv) {
     row(a, b, side(a), side(b), open);
   }
   footer("public pairs", open);
+  tips = {0, 0};
+  for (const auto& [key, side] : sides) {
+    const auto [r, n] = plan_tips(side);
+    tips.first += r, tips.second += n;
+  }
+  std::printf("body-plan tips right on the public drawings: %d/%d\n", tips.first, tips.second);
   if (const char* dir = std::getenv("RETARGET2D_ARTIFACTS")) {
     cv::imwrite(std::string(dir) + "/matches.png", contact_sheet(overlays, captions, 3, 700));
     std::printf("overlays: %s/matches.png\n", dir);

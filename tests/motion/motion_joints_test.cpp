@@ -93,7 +93,7 @@ TEST(MotionJoints, TheProjectsMotionsFindTheirBendingJoints) {
     for (const int j : t.bending) {
       const auto [n, d] = nearest(m.corrected.skeleton, t.base[static_cast<size_t>(j)]);
       if (d > 0.04 * h) {
-        missed += " " + t.names[static_cast<size_t>(j)];
+        missed += " " + t.names[static_cast<size_t>(j)] + "(" + std::to_string(static_cast<int>(100 * d / h)) + "%)";
         continue;
       }
       ++here;

@@ -88,8 +88,9 @@ BodyPlan body_plan(const Skeleton& s) {
   // The structural model, scored for a trunk and a ground side: legs are ends whose path from the trunk is
   // at least 0.3 trunk lengths and heads away from it across, to the ground side; a quadruped has legs at
   // both ends of its trunk, its feet stand on one ground line (ends level with the lowest, within 10 % of
-  // the size), and a trunk is thick (the mean of r - R/2 along it) and long. Upright drawings (image y
-  // down) win near-ties.
+  // the size), and a trunk is thick (the mean of r - R/2 along it), long and straight: a path that turns
+  // at a junction (withers into a thick neck) pays a point per radian of its sharpest turn, or a neck
+  // as thick as the body wins on length. Upright drawings (image y down) win near-ties.
   struct Candidate {
     double score = -INFINITY;
     std::vector<int> trunk;
@@ -121,8 +122,14 @@ BodyPlan body_plan(const Skeleton& s) {
       const double x = (at(s, l.attach) - a).dot(u) / L;
       (x < 0.5 ? at_a : at_b) += 1;
     }
+    double turn = 0;
+    for (size_t k = 1; k + 1 < trunk.size(); ++k) {
+      const Eigen::Vector2d in = at(s, trunk[k]) - at(s, trunk[k - 1]), out = at(s, trunk[k + 1]) - at(s, trunk[k]);
+      if (in.norm() > 0 && out.norm() > 0)
+        turn = std::max(turn, std::acos(std::clamp(in.dot(out) / (in.norm() * out.norm()), -1.0, 1.0)));
+    }
     return std::min(at_a, 2) + std::min(at_b, 2) + (at_a > 0 && at_b > 0 ? 2.0 : 0.0) + 4 * thick + std::min(level, 4) +
-           0.5 * L / size + (down.y() > 0 ? 0.3 : 0.0);
+           0.5 * L / size + (down.y() > 0 ? 0.3 : 0.0) - turn;
   };
   Candidate best, runner_up;
   std::vector<double> dist;

@@ -114,9 +114,10 @@ std::pair<int, int> score(const SkeletonMatch& m, const Side& ref, const Side& t
 std::pair<int, int> plan_tips(const Side& side) {
   const BodyPlan plan = body_plan(side.skeleton);
   auto near = [&](int n, const Eigen::Vector2d& p) {
-    return n >= 0 &&
-           (Eigen::Vector2d(side.skeleton.nodes[static_cast<size_t>(n)].x, side.skeleton.nodes[static_cast<size_t>(n)].y) - p)
-                   .norm() < 0.08 * side.size;
+    return n >= 0 && (Eigen::Vector2d(side.skeleton.nodes[static_cast<size_t>(n)].x,
+                                      side.skeleton.nodes[static_cast<size_t>(n)].y) -
+                      p)
+                             .norm() < 0.08 * side.size;
   };
   int right = 0, total = 0;
   for (const auto& [kind, p] : side.marks.items) {

@@ -36,6 +36,14 @@ TargetCharacter target_from_image(const Image& image, const std::string& name, c
     }
     out.mesh = mesh_from_foreground(cut, image.bgra.cols, image.bgra.rows, options);
     out.skeleton = first;
+    out.texture = image.bgra;
+    if (whole.source == ForegroundMask::Source::Colour) {
+      // The mask's edge softened by about a pixel, as a drawing's own alpha would be.
+      std::vector<cv::Mat> channels;
+      cv::split(image.bgra, channels);
+      cv::GaussianBlur(whole.mask, channels[3], cv::Size(), 0.7);
+      cv::merge(channels, out.texture);
+    }
   } catch (const InputError& e) {
     if (std::string(e.what()).rfind(name, 0) == 0) throw;
     rethrow_with_file(name, e);

@@ -16,6 +16,10 @@ struct TargetCharacter {
   Skeleton skeleton;
   std::vector<LegStem> stems;
   int slit_pixels = 0; // 0 when no legs overlap
+  // BGRA, the image's size: the drawing to texture the frames with, transparent off the character (a
+  // silhouette on a coloured background, as MPEG-7's white on black, would otherwise bring its background
+  // in wherever a frame samples just outside the outline).
+  cv::Mat texture;
 };
 
 struct TargetOptions {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <opencv2/imgproc.hpp>
 
 namespace retarget2d {
@@ -109,24 +110,72 @@ void fill_small_holes(cv::Mat& bgra, double max_area) {
   }
 }
 
+std::vector<bool> slit_faces(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eigen::MatrixX3i& F) {
+  // Boundary edges (used by one face), each with the face's orientation: the outside is on its right
+  // for a counter-clockwise face.
+  std::map<std::pair<int, int>, int> uses;
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = F(f, k), b = F(f, (k + 1) % 3);
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  std::vector<Eigen::Vector2d> normal(static_cast<size_t>(T.rows()), Eigen::Vector2d::Zero());
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    const Eigen::Vector2d e1 = T.row(F(f, 1)) - T.row(F(f, 0)), e2 = T.row(F(f, 2)) - T.row(F(f, 0));
+    const double turn = e1.x() * e2.y() - e1.y() * e2.x() > 0 ? 1 : -1;
+    for (int k = 0; k < 3; ++k) {
+      const int a = F(f, k), b = F(f, (k + 1) % 3);
+      if (uses[{std::min(a, b), std::max(a, b)}] != 1) continue;
+      const Eigen::Vector2d d = T.row(b) - T.row(a);
+      const Eigen::Vector2d out = turn * Eigen::Vector2d(d.y(), -d.x());
+      normal[static_cast<size_t>(a)] += out, normal[static_cast<size_t>(b)] += out;
+    }
+  }
+  // A boundary vertex is on a slit when the drawing goes on past it (opaque three pixels out).
+  std::vector<bool> slit(static_cast<size_t>(T.rows()), false);
+  for (Eigen::Index v = 0; v < T.rows(); ++v) {
+    const Eigen::Vector2d n = normal[static_cast<size_t>(v)];
+    if (n.norm() <= 0) continue;
+    const Eigen::Vector2d p = T.row(v).transpose() + 3 * n.normalized();
+    const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
+    slit[static_cast<size_t>(v)] =
+        x >= 0 && y >= 0 && x < texture.cols && y < texture.rows && texture.at<cv::Vec4b>(y, x)[3] > 127;
+  }
+  std::vector<bool> out(static_cast<size_t>(F.rows()), false);
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k)
+      out[static_cast<size_t>(f)] = out[static_cast<size_t>(f)] || slit[static_cast<size_t>(F(f, k))];
+  return out;
+}
+
 cv::Mat render_slit(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eigen::MatrixX2d& V,
                     const Eigen::MatrixX3i& F, cv::Size canvas, double grow, double pinhole,
                     const std::vector<int>& order) {
-  Eigen::MatrixX2d T3(3 * F.rows(), 2), V3(3 * F.rows(), 2);
+  const std::vector<bool> beside = slit_faces(texture, T, F);
+  Eigen::MatrixX2d V3(3 * F.rows(), 2), T3(3 * F.rows(), 2);
   Eigen::MatrixX3i F3(F.rows(), 3);
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
     const Eigen::RowVector2d c = (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2))) / 3.0;
-    const Eigen::RowVector2d tc = (T.row(F(f, 0)) + T.row(F(f, 1)) + T.row(F(f, 2))) / 3.0;
     double reach = std::numeric_limits<double>::infinity(); // centroid to the nearest vertex
     for (int k = 0; k < 3; ++k) reach = std::min(reach, (V.row(F(f, k)) - c).norm());
-    const double scale = reach > 1e-9 ? 1 + grow / reach : 1;
+    const double scale = reach > 1e-9 && beside[static_cast<size_t>(f)] ? 1 + grow / reach : 1;
     for (int k = 0; k < 3; ++k) {
       V3.row(3 * f + k) = c + scale * (V.row(F(f, k)) - c);
-      T3.row(3 * f + k) = tc + scale * (T.row(F(f, k)) - tc);
+      T3.row(3 * f + k) = T.row(F(f, k));
       F3(f, k) = static_cast<int>(3 * f + k);
     }
   }
-  cv::Mat out = render_textured(texture, T3, V3, F3, canvas, order);
+  // Front to back, so that where a slit opens the leg behind shows in the gap rather than the one in front
+  // spilling its outline stroke into it.
+  std::vector<int> back = order;
+  if (back.empty())
+    for (int f = 0; f < F.rows(); ++f) back.push_back(f);
+  std::reverse(back.begin(), back.end());
+  std::vector<int> grown;
+  for (const int f : back)
+    if (beside[static_cast<size_t>(f)]) grown.push_back(f);
+  cv::Mat out = grown.empty() ? cv::Mat(canvas, CV_8UC4, cv::Scalar(0, 0, 0, 0))
+                              : render_textured(texture, T3, V3, F3, canvas, grown);
   const cv::Mat top = render_textured(texture, T, V, F, canvas, order);
   for (int y = 0; y < out.rows; ++y)
     for (int x = 0; x < out.cols; ++x) {

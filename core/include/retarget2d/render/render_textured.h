@@ -22,10 +22,18 @@ cv::Mat render_textured(const cv::Mat& texture, const Eigen::MatrixX2d& T, const
 //   bgra  CV_8UC4, changed in place
 void fill_small_holes(cv::Mat& bgra, double max_area);
 
-// A slit character (target_from_image) drawn: first an underlay of every triangle grown by `grow` pixels
-// about its centroid (texture and canvas alike, so each keeps its own affine map), then render_textured
-// over it, so slits that open only a little between overlapping legs show the legs' colours, not the
-// background; then fill_small_holes up to `pinhole` pixels for slits closed again.
+// The faces with a corner on a slit: a mesh boundary vertex past which (three pixels out, at rest) the
+// drawing is still opaque, so the boundary there is a cut through the drawing, not its outline.
+//   texture  BGRA the mesh was cut from;  T  #V by 2 rest positions (its pixels);  F  #F by 3
+// Returns #F flags.
+std::vector<bool> slit_faces(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eigen::MatrixX3i& F);
+
+// A slit character (target_from_image) drawn: first an underlay of the faces beside its slits
+// (slit_faces), each grown by `grow` pixels about its centroid and stretching its own texture (sampling
+// past its edge would bring the other side of the slit, or the background past the outline, into it),
+// drawn front to back so that a slit opened between overlapping legs shows the far leg, not the near
+// leg's outline stroke; then render_textured over it; then fill_small_holes up to `pinhole` pixels for
+// slits closed again.
 //   order  face indices back to front (empty: 0 .. #F-1), as render_textured's
 cv::Mat render_slit(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eigen::MatrixX2d& V,
                     const Eigen::MatrixX3i& F, cv::Size canvas, double grow, double pinhole,

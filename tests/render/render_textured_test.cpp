@@ -2,6 +2,7 @@
 #include "retarget2d/render/render_textured.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 using namespace retarget2d;
 
@@ -44,6 +45,41 @@ TEST(RenderTextured, AMovedMeshCarriesItsTextureAndLaterFacesCoverEarlierOnes) {
   F2 << 0, 1, 2, 3, 4, 5;
   const cv::Mat both = render_textured(tex, T2, V2, F2, {20, 20}, {0, 1});
   EXPECT_GT(both.at<cv::Vec4b>(2, 2)[0], 150); // texture from x ~ 50
+}
+
+// Two blocks of quads side by side with a 2-pixel cut between them, on a picture opaque over both and the
+// cut: the faces along the cut are beside a slit, the faces along the outline are not.
+TEST(RenderTextured, SlitFacesAreTheOnesAlongACutThroughThePicture) {
+  std::vector<Eigen::RowVector2d> points;
+  std::vector<Eigen::RowVector3i> faces;
+  for (const double x0 : {10.0, 32.0}) {
+    const int base = static_cast<int>(points.size());
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) points.emplace_back(x0 + 10 * i, 10 + 20 * j);
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i) {
+        const int a = base + 3 * j + i;
+        faces.emplace_back(a, a + 1, a + 4), faces.emplace_back(a, a + 4, a + 3);
+      }
+  }
+  Eigen::MatrixX2d T(static_cast<Eigen::Index>(points.size()), 2);
+  Eigen::MatrixX3i F(static_cast<Eigen::Index>(faces.size()), 3);
+  for (size_t k = 0; k < points.size(); ++k) T.row(static_cast<Eigen::Index>(k)) = points[k];
+  for (size_t k = 0; k < faces.size(); ++k) F.row(static_cast<Eigen::Index>(k)) = faces[k];
+  cv::Mat picture(64, 64, CV_8UC4, cv::Scalar(0, 0, 0, 0));
+  cv::rectangle(picture, cv::Rect(10, 10, 42, 40), cv::Scalar(200, 150, 100, 255), cv::FILLED);
+  const std::vector<bool> slit = slit_faces(picture, T, F);
+  // The cut's own vertices are the middle ones of its two sides (at its ends, the outline turns: the corners
+  // look out past the picture).
+  int beside = 0;
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    bool by_cut = false;
+    for (int k = 0; k < 3; ++k)
+      by_cut = by_cut || ((T(F(f, k), 0) == 30 || T(F(f, k), 0) == 32) && T(F(f, k), 1) == 30);
+    EXPECT_EQ(slit[static_cast<size_t>(f)], by_cut) << "face " << f;
+    beside += by_cut;
+  }
+  EXPECT_EQ(beside, 6);
 }
 
 TEST(ContactSheet, LaysOutCellsWithCaptions) {

@@ -1,23 +1,18 @@
 #include "retarget2d/mesh/cotan_laplacian.h"
+#include "support/test_support.h"
 
 #include <gtest/gtest.h>
 
 using namespace retarget2d;
 
 TEST(CotanLaplacian, RowsSumToZeroAndLinearFunctionsAreHarmonicInside) {
-  // A 5 by 5 grid of points, jittered, split into triangles.
+  // A 5 by 5 grid of points, jittered (the inner columns), split into triangles.
   const int n = 5;
-  Eigen::MatrixX2d V(n * n, 2);
+  Eigen::MatrixX2d V;
+  Eigen::MatrixX3i F;
+  test::grid_mesh(n, V, F);
   for (int y = 0; y < n; ++y)
-    for (int x = 0; x < n; ++x) V.row(y * n + x) << x + 0.1 * ((x * 7 + y * 3) % 5 - 2) / 2.0 * (x % (n - 1) != 0), y;
-  Eigen::MatrixX3i F(2 * (n - 1) * (n - 1), 3);
-  int f = 0;
-  for (int y = 0; y + 1 < n; ++y)
-    for (int x = 0; x + 1 < n; ++x) {
-      const int a = y * n + x;
-      F.row(f++) << a, a + 1, a + n + 1;
-      F.row(f++) << a, a + n + 1, a + n;
-    }
+    for (int x = 1; x + 1 < n; ++x) V(y * n + x, 0) += 0.1 * ((x * 7 + y * 3) % 5 - 2) / 2.0;
   const Eigen::SparseMatrix<double> L = cotan_laplacian(V, F);
   const Eigen::VectorXd ones = Eigen::VectorXd::Ones(V.rows());
   EXPECT_LT((L * ones).cwiseAbs().maxCoeff(), 1e-12);

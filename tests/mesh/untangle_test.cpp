@@ -1,26 +1,12 @@
 #include "retarget2d/mesh/cotan_laplacian.h"
 #include "retarget2d/mesh/untangle.h"
+#include "support/test_support.h"
 
 #include <gtest/gtest.h>
 
 using namespace retarget2d;
 
 namespace {
-
-// An n by n grid of unit squares' corners, each square split in two counter-clockwise triangles.
-void grid(int n, Eigen::MatrixX2d& V, Eigen::MatrixX3i& F) {
-  V.resize(n * n, 2);
-  for (int y = 0; y < n; ++y)
-    for (int x = 0; x < n; ++x) V.row(y * n + x) << x, y;
-  F.resize(2 * (n - 1) * (n - 1), 3);
-  int f = 0;
-  for (int y = 0; y + 1 < n; ++y)
-    for (int x = 0; x + 1 < n; ++x) {
-      const int a = y * n + x;
-      F.row(f++) << a, a + 1, a + n + 1;
-      F.row(f++) << a, a + n + 1, a + n;
-    }
-}
 
 int turned(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F) {
   return static_cast<int>((signed_areas(V, F).array() <= 0).count());
@@ -31,7 +17,7 @@ int turned(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F) {
 TEST(Untangle, AnUntangledMeshIsLeftAsItIs) {
   Eigen::MatrixX2d V;
   Eigen::MatrixX3i F;
-  grid(5, V, F);
+  test::grid_mesh(5, V, F);
   Eigen::MatrixX2d W = V;
   W.col(0) *= 1.3; // stretched, not turned
   const Eigen::MatrixX2d before = W;
@@ -43,7 +29,7 @@ TEST(Untangle, AVertexDraggedAcrossItsNeighboursIsBroughtBackLocally) {
   const int n = 8;
   Eigen::MatrixX2d V;
   Eigen::MatrixX3i F;
-  grid(n, V, F);
+  test::grid_mesh(n, V, F);
   // An interior vertex pulled past its neighbours, and a vertex of the outline pushed into the mesh (a notch
   // crushed), as a least-squares solve leaves them.
   Eigen::MatrixX2d W = V;
@@ -67,7 +53,7 @@ TEST(Untangle, AVertexDraggedAcrossItsNeighboursIsBroughtBackLocally) {
 TEST(Untangle, CountsWhatIsLeftTurnedOver) {
   Eigen::MatrixX2d V;
   Eigen::MatrixX3i F;
-  grid(6, V, F);
+  test::grid_mesh(6, V, F);
   Eigen::MatrixX2d W = V;
   W.col(0) *= -1; // mirrored: every triangle turned over
   const Eigen::MatrixX2d before = W;

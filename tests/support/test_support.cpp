@@ -17,6 +17,20 @@ namespace fs = std::filesystem;
 
 namespace retarget2d::test {
 
+void grid_mesh(int n, Eigen::MatrixX2d& V, Eigen::MatrixX3i& F) {
+  V.resize(n * n, 2);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) V.row(y * n + x) << x, y;
+  F.resize(2 * (n - 1) * (n - 1), 3);
+  int f = 0;
+  for (int y = 0; y + 1 < n; ++y)
+    for (int x = 0; x + 1 < n; ++x) {
+      const int a = y * n + x;
+      F.row(f++) << a, a + 1, a + n + 1;
+      F.row(f++) << a, a + n + 1, a + n;
+    }
+}
+
 std::optional<std::string> shared_data() {
   const char* env = std::getenv("RETARGET2D_SHARED_DATA");
   const std::string dir = env && *env ? env : RETARGET2D_SHARED_DATA_DEFAULT;

@@ -1,4 +1,5 @@
 #pragma once
+#include <Eigen/Core>
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 #include <optional>
@@ -8,6 +9,11 @@ namespace retarget2d::test {
 
 // The shared real-data folder, or nothing when it is absent (tests then GTEST_SKIP).
 std::optional<std::string> shared_data();
+
+// An n by n grid of unit squares' corners, V(y * n + x) = (x, y), each square split in two
+// counter-clockwise triangles.
+//   V  n^2 by 2;  F  2 (n - 1)^2 by 3
+void grid_mesh(int n, Eigen::MatrixX2d& V, Eigen::MatrixX3i& F);
 
 // In a test body: skips the test unless the shared data folder exists, else binds `var` to its path.
 #define RETARGET2D_SHARED_DATA_OR_SKIP(var)                                                                            \

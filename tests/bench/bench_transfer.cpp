@@ -101,10 +101,13 @@ int main() {
     const Retargeter rt(gallop, target.mesh.mesh, target.skeleton, {}, &joints, target.stems);
     const double prepare = seconds(t0);
     t0 = Clock::now();
-    int flipped = 0;
-    for (int t = 0; t < rt.frames(); ++t) flipped += rt.frame(t).flipped;
+    int flipped = 0, untangled = 0;
+    for (int t = 0; t < rt.frames(); ++t) {
+      const RetargetFrame f = rt.frame(t);
+      flipped += f.flipped, untangled += f.untangled;
+    }
     const double per = 1000 * seconds(t0) / rt.frames();
-    std::printf("%10ld %12.2f %12.2f   %d flipped\n", static_cast<long>(target.mesh.mesh.n_faces()), prepare, per,
-                flipped);
+    std::printf("%10ld %12.2f %12.2f   %d flipped (%d turned back by the repairs' untangling)\n",
+                static_cast<long>(target.mesh.mesh.n_faces()), prepare, per, flipped, untangled);
   }
 }

@@ -631,6 +631,7 @@ RetargetFrame Retargeter::frame(int t) const {
   // A triangle that turns over (a thin tail tip bending within one triangle) gets, with the faces around
   // it, the mean matrix of its neighbourhood, and the frame is solved again: one more right-hand side and
   // back-substitution each time, at most `repairs` times.
+  size_t last = std::numeric_limits<size_t>::max(); // triangles turned over after the previous round
   for (int round = 0;; ++round) {
     out.V = deformation_solve(solver_, target, P);
     const Eigen::MatrixX4d D = deformation_gradients(inverses_, F_, out.V);
@@ -638,7 +639,10 @@ RetargetFrame Retargeter::frame(int t) const {
     for (Eigen::Index f = 0; f < F_.rows(); ++f)
       if (!(D(f, 0) * D(f, 3) - D(f, 1) * D(f, 2) > 0)) turned.push_back(f);
     out.flipped = static_cast<int>(turned.size());
-    if (turned.empty() || round >= options_.repairs) {
+    // Repairs stop when one no longer helps (what they cannot turn back the untangling does, far cheaper).
+    const bool stuck = round >= 2 && turned.size() >= last;
+    last = turned.size();
+    if (turned.empty() || round >= options_.repairs || stuck) {
       out.energy = (area_.asDiagonal() * (D - target).rowwise().squaredNorm().matrix()).sum();
       if (!turned.empty() && options_.untangle > 0) {
         const int left = untangle(out.V, F_, V0_, options_.untangle);

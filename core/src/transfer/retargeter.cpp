@@ -630,7 +630,7 @@ RetargetFrame Retargeter::frame(int t) const {
   Eigen::MatrixX4d target = G;
   // A triangle that turns over (a thin tail tip bending within one triangle) gets, with the faces around
   // it, the mean matrix of its neighbourhood, and the frame is solved again: one more right-hand side and
-  // back-substitution each time, at most `repairs` times.
+  // back-substitution each time, at most `repairs` times and only while a round turns some back.
   size_t last = std::numeric_limits<size_t>::max(); // triangles turned over after the previous round
   for (int round = 0;; ++round) {
     out.V = deformation_solve(solver_, target, P);
@@ -639,7 +639,7 @@ RetargetFrame Retargeter::frame(int t) const {
     for (Eigen::Index f = 0; f < F_.rows(); ++f)
       if (!(D(f, 0) * D(f, 3) - D(f, 1) * D(f, 2) > 0)) turned.push_back(f);
     out.flipped = static_cast<int>(turned.size());
-    // Repairs stop when one no longer helps (what they cannot turn back the untangling does, far cheaper).
+    // What the repairs cannot turn back the untangling does, far cheaper than another solve.
     const bool stuck = round >= 2 && turned.size() >= last;
     last = turned.size();
     if (turned.empty() || round >= options_.repairs || stuck) {

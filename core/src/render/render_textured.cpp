@@ -150,8 +150,8 @@ std::vector<bool> slit_faces(const cv::Mat& texture, const Eigen::MatrixX2d& T, 
 
 cv::Mat render_slit(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eigen::MatrixX2d& V,
                     const Eigen::MatrixX3i& F, cv::Size canvas, double grow, double pinhole,
-                    const std::vector<int>& order) {
-  const std::vector<bool> beside = slit_faces(texture, T, F);
+                    const std::vector<int>& order, const std::vector<bool>& given) {
+  const std::vector<bool> beside = given.empty() ? slit_faces(texture, T, F) : given;
   Eigen::MatrixX2d V3(3 * F.rows(), 2), T3(3 * F.rows(), 2);
   Eigen::MatrixX3i F3(F.rows(), 3);
   for (Eigen::Index f = 0; f < F.rows(); ++f) {

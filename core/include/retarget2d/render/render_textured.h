@@ -34,9 +34,11 @@ std::vector<bool> slit_faces(const cv::Mat& texture, const Eigen::MatrixX2d& T, 
 // drawn front to back so that a slit opened between overlapping legs shows the far leg, not the near
 // leg's outline stroke; then render_textured over it; then fill_small_holes up to `pinhole` pixels for
 // slits closed again.
-//   order  face indices back to front (empty: 0 .. #F-1), as render_textured's
+//   order   face indices back to front (empty: 0 .. #F-1), as render_textured's
+//   beside  slit_faces(texture, T, F), which depends on the rest pose only: computed once for many
+//           frames (empty: computed here)
 cv::Mat render_slit(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eigen::MatrixX2d& V,
                     const Eigen::MatrixX3i& F, cv::Size canvas, double grow, double pinhole,
-                    const std::vector<int>& order = {});
+                    const std::vector<int>& order = {}, const std::vector<bool>& beside = {});
 
 } // namespace retarget2d

@@ -63,3 +63,19 @@ TEST(Untangle, CountsWhatIsLeftTurnedOver) {
   EXPECT_EQ(left, turned(W, F));
   EXPECT_GT(left, 0);
 }
+
+TEST(Untangle, ThePrecomputedSplitGivesWhatTheOneOffGives) {
+  const int n = 8;
+  Eigen::MatrixX2d V;
+  Eigen::MatrixX3i F;
+  test::grid_mesh(n, V, F);
+  UntangleData data;
+  untangle_precompute(F, V, data);
+  for (const int v : {3 * n + 3, 2 * n + 5, 4}) {
+    Eigen::MatrixX2d a = V;
+    a.row(v) += Eigen::RowVector2d(1.4, 1.2);
+    Eigen::MatrixX2d b = a;
+    EXPECT_EQ(untangle(a, F, V), untangle_solve(data, b));
+    EXPECT_EQ((a - b).norm(), 0) << "vertex " << v;
+  }
+}

@@ -10,8 +10,25 @@
 
 namespace retarget2d {
 
+void untangle_precompute(const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& V0, UntangleData& data) {
+  data.F = F, data.V0 = V0;
+  data.rest = signed_areas(V0, F);
+  data.faces.assign(static_cast<size_t>(V0.rows()), {});
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) data.faces[static_cast<size_t>(F(f, k))].push_back(f);
+}
+
 int untangle(Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& V0, int sweeps) {
-  const Eigen::VectorXd rest = signed_areas(V0, F);
+  UntangleData data;
+  untangle_precompute(F, V0, data);
+  return untangle_solve(data, V, sweeps);
+}
+
+int untangle_solve(const UntangleData& data, Eigen::MatrixX2d& V, int sweeps) {
+  const Eigen::MatrixX3i& F = data.F;
+  const Eigen::MatrixX2d& V0 = data.V0;
+  const Eigen::VectorXd& rest = data.rest;
+  const auto& faces = data.faces;
   // Area now over area at rest: positive where the triangle keeps its orientation.
   auto ratio = [&](Eigen::Index f) {
     const Eigen::RowVector2d a = V.row(F(f, 1)) - V.row(F(f, 0)), b = V.row(F(f, 2)) - V.row(F(f, 0));
@@ -25,9 +42,6 @@ int untangle(Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, const Eigen::Matrix
   };
   std::vector<Eigen::Index> bad = turned();
   if (bad.empty()) return 0;
-  std::vector<std::vector<Eigen::Index>> faces(static_cast<size_t>(V.rows()));
-  for (Eigen::Index f = 0; f < F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) faces[static_cast<size_t>(F(f, k))].push_back(f);
   // (triangles turned over, the least ratio) around v: lexicographically better is fewer, then less crushed.
   auto state = [&](int v) {
     int count = 0;

@@ -152,19 +152,6 @@ cv::Mat render_slit(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eig
                     const Eigen::MatrixX3i& F, cv::Size canvas, double grow, double pinhole,
                     const std::vector<int>& order, const std::vector<bool>& given) {
   const std::vector<bool> beside = given.empty() ? slit_faces(texture, T, F) : given;
-  Eigen::MatrixX2d V3(3 * F.rows(), 2), T3(3 * F.rows(), 2);
-  Eigen::MatrixX3i F3(F.rows(), 3);
-  for (Eigen::Index f = 0; f < F.rows(); ++f) {
-    const Eigen::RowVector2d c = (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2))) / 3.0;
-    double reach = std::numeric_limits<double>::infinity(); // centroid to the nearest vertex
-    for (int k = 0; k < 3; ++k) reach = std::min(reach, (V.row(F(f, k)) - c).norm());
-    const double scale = reach > 1e-9 && beside[static_cast<size_t>(f)] ? 1 + grow / reach : 1;
-    for (int k = 0; k < 3; ++k) {
-      V3.row(3 * f + k) = c + scale * (V.row(F(f, k)) - c);
-      T3.row(3 * f + k) = T.row(F(f, k));
-      F3(f, k) = static_cast<int>(3 * f + k);
-    }
-  }
   // Front to back, so that where a slit opens the leg behind shows in the gap rather than the one in front
   // spilling its outline stroke into it.
   std::vector<int> back = order;
@@ -174,8 +161,23 @@ cv::Mat render_slit(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eig
   std::vector<int> grown;
   for (const int f : back)
     if (beside[static_cast<size_t>(f)]) grown.push_back(f);
-  cv::Mat out = grown.empty() ? cv::Mat(canvas, CV_8UC4, cv::Scalar(0, 0, 0, 0))
-                              : render_textured(texture, T3, V3, F3, canvas, grown);
+  // Each grown face with corners of its own, stretching its own texture.
+  const Eigen::Index n = static_cast<Eigen::Index>(grown.size());
+  Eigen::MatrixX2d V3(3 * n, 2), T3(3 * n, 2);
+  Eigen::MatrixX3i F3(n, 3);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const int f = grown[static_cast<size_t>(i)];
+    const Eigen::RowVector2d c = (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2))) / 3.0;
+    double reach = std::numeric_limits<double>::infinity(); // centroid to the nearest vertex
+    for (int k = 0; k < 3; ++k) reach = std::min(reach, (V.row(F(f, k)) - c).norm());
+    const double scale = reach > 1e-9 ? 1 + grow / reach : 1;
+    for (int k = 0; k < 3; ++k) {
+      V3.row(3 * i + k) = c + scale * (V.row(F(f, k)) - c);
+      T3.row(3 * i + k) = T.row(F(f, k));
+      F3(i, k) = static_cast<int>(3 * i + k);
+    }
+  }
+  cv::Mat out = render_textured(texture, T3, V3, F3, canvas); // in `grown` order
   const cv::Mat top = render_textured(texture, T, V, F, canvas, order);
   for (int y = 0; y < out.rows; ++y)
     for (int x = 0; x < out.cols; ++x) {

@@ -6,7 +6,6 @@
 #include "retarget2d/matching/skeleton_graph.h"
 #include "retarget2d/mesh/cotan_laplacian.h"
 #include "retarget2d/mesh/face_locator.h"
-#include "retarget2d/mesh/untangle.h"
 #include "retarget2d/motion/deformation_gradients.h"
 #include "retarget2d/motion/motion_distance.h"
 
@@ -118,6 +117,7 @@ Retargeter::Retargeter(Sequence reference, Mesh target, Skeleton target_skeleton
   mesh_to_matrices(target_, V0_, F_);
   inverses_ = edge_matrix_inverses(V0_, F_);
   area_ = signed_areas(V0_, F_).cwiseAbs();
+  untangle_precompute(F_, V0_, untangle_);
   const FaceEdges edges = face_edges(target_);
   {
     std::vector<double> r;
@@ -645,7 +645,7 @@ RetargetFrame Retargeter::frame(int t) const {
     if (turned.empty() || round >= options_.repairs || stuck) {
       out.energy = (area_.asDiagonal() * (D - target).rowwise().squaredNorm().matrix()).sum();
       if (!turned.empty() && options_.untangle > 0) {
-        const int left = untangle(out.V, F_, V0_, options_.untangle);
+        const int left = untangle_solve(untangle_, out.V, options_.untangle);
         out.untangled = out.flipped - left, out.flipped = left;
       }
       break;

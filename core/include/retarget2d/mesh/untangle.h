@@ -1,5 +1,6 @@
 #pragma once
 #include <Eigen/Core>
+#include <vector>
 
 namespace retarget2d {
 
@@ -17,5 +18,16 @@ namespace retarget2d {
 //   sweeps  at most this many
 // Returns the number of triangles still turned over (area of the other sign than at rest, or zero).
 int untangle(Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& V0, int sweeps = 16);
+
+// The same split for many frames of one mesh: what depends on the rest pose only (each vertex's faces,
+// the rest areas), computed once. A new mesh or rest pose invalidates it.
+struct UntangleData {
+  Eigen::MatrixX3i F;
+  Eigen::MatrixX2d V0;
+  Eigen::VectorXd rest;                         // #F signed areas at rest
+  std::vector<std::vector<Eigen::Index>> faces; // per vertex, the faces around it
+};
+void untangle_precompute(const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& V0, UntangleData& data);
+int untangle_solve(const UntangleData& data, Eigen::MatrixX2d& V, int sweeps = 16);
 
 } // namespace retarget2d

@@ -2,6 +2,7 @@
 #include "retarget2d/io/sequence_io.h"
 #include "retarget2d/matching/match_skeletons.h"
 #include "retarget2d/mesh/face_locator.h"
+#include "retarget2d/mesh/untangle.h"
 #include "retarget2d/motion/motion_joints.h"
 #include "retarget2d/motion/part_motions.h"
 #include "retarget2d/transfer/bone_changes.h"
@@ -163,6 +164,7 @@ private:
   DeformationSolver solver_;
   Eigen::MatrixX4d inverses_;               // target base edge-matrix inverses, for the energy and flips
   Eigen::VectorXd area_;                    // #F target face areas
+  UntangleData untangle_;                   // the target's, at rest
   int smoothing_passes_ = 0;                // rings of neighbours that `smoothing` reaches at this mesh's density
   std::vector<std::vector<int>> face_next_; // per target face, the faces sharing an edge with it
   Eigen::SparseMatrix<double, Eigen::RowMajor> blend_;   // #F by #bones: each face's bone weights

@@ -255,11 +255,14 @@ int main(int argc, char** argv) {
   }
   footer("public pairs", open);
   tips = {0, 0};
+  std::string missed;
   for (const auto& [key, side] : sides) {
     const auto [r, n] = plan_tips(side);
     tips.first += r, tips.second += n;
+    if (r < n) missed += " " + key + " " + std::to_string(r) + "/" + std::to_string(n);
   }
-  std::printf("body-plan tips right on the public drawings: %d/%d\n", tips.first, tips.second);
+  std::printf("body-plan tips right on the public drawings: %d/%d (short:%s)\n", tips.first, tips.second,
+              missed.c_str());
   if (const char* dir = std::getenv("RETARGET2D_ARTIFACTS")) {
     cv::imwrite(std::string(dir) + "/matches.png", contact_sheet(overlays, captions, 3, 700));
     std::printf("overlays: %s/matches.png\n", dir);

@@ -148,9 +148,9 @@ TEST(MatchSkeletons, ThePapersSixPairsOnTheProjectsCharacters) {
     right += here, total += static_cast<int>(ma.size());
   }
   std::cout << "six pairs: " << right << "/" << total << "\n";
-  // Measured 36/36 here (800 pixel drawings), 33/36 in match_table (1000 pixels: the skeletons differ);
-  // the issue asks for 95 % on every pair.
-  EXPECT_GE(right, 0.8 * total);
+  // Measured 36/36 here (800 pixel drawings) and in match_table (1000 pixels); the issue asks for 95 % on
+  // every pair.
+  EXPECT_GE(right, 0.9 * total);
 }
 
 TEST(PaperMatcher, PairsAreOneToOneWithinALabelAndScoredFiveToOne) {

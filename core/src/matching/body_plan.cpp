@@ -12,6 +12,8 @@ namespace {
 // A leg heads away from the trunk within about 63 degrees of the ground direction (a galloping foreleg
 // reaches forward).
 constexpr double kLegCos = 0.45;
+// ... and is at least three times as long as it is thick (a hump or a rump's corner is not).
+constexpr double kLegAspect = 3;
 
 using Link = SkeletonGraph::Link;
 
@@ -33,10 +35,10 @@ BodyPlan body_plan(const Skeleton& s) {
   for (const auto& b : s.bones)
     if (b.radius.size() > 0) R = std::max(R, b.radius.maxCoeff());
 
-  // One end of the skeleton seen from a candidate trunk: where its path reaches the trunk, how long and how
-  // thick that path is, and where the end lies.
+  // One end of the skeleton seen from a candidate trunk: where its path reaches the trunk (attach, and the
+  // node after it on the way to the end), how long and how thick that path is, and where the end lies.
   struct Limb {
-    int end = 0, attach = 0;
+    int end = 0, attach = 0, first = 0;
     double length = 0, r = 0;
   };
   auto limbs_of = [&](const std::vector<int>& trunk) {
@@ -54,7 +56,8 @@ BodyPlan body_plan(const Skeleton& s) {
             (attach < 0 || dist[static_cast<size_t>(t)] < dist[static_cast<size_t>(attach)]))
           attach = t;
       if (attach < 0) continue;
-      Limb l{e, attach, dist[static_cast<size_t>(attach)], 0};
+      const int first = prev[static_cast<size_t>(attach)];
+      Limb l{e, attach, first >= 0 ? first : e, dist[static_cast<size_t>(attach)], 0};
       double weighted = 0;
       for (int n = attach; n != e && n >= 0;) {
         // walk back towards e along the shortest-path tree rooted at e
@@ -86,11 +89,15 @@ BodyPlan body_plan(const Skeleton& s) {
   }
 
   // The structural model, scored for a trunk and a ground side: legs are ends whose path from the trunk is
-  // at least 0.3 trunk lengths and heads away from it across, to the ground side; a quadruped has legs at
-  // both ends of its trunk, its feet stand on one ground line (ends level with the lowest, within 10 % of
-  // the size), and a trunk is thick (the mean of r - R/2 along it), long and straight: a path that turns
-  // at a junction (withers into a thick neck) pays a point per radian of its sharpest turn, or a neck
-  // as thick as the body wins on length. Upright drawings (image y down) win near-ties.
+  // at least 0.3 trunk lengths, leg-shaped, and heads away from it across, to the ground side; a quadruped
+  // has legs at both ends of its trunk, its feet stand on one ground line (ends level with the lowest,
+  // within 10 % of the size), and a trunk is thick (the mean of r - R/2 along it), long and straight: a
+  // path that turns by more than 20 degrees at a junction (withers into a thick neck) pays a point per
+  // radian of the sharpest turn past that, or a neck as thick as the body wins on length. The trunk runs
+  // from hip to shoulder, no further and no shorter: it pays two points per trunk length that reaches past
+  // the last legs (a neck or tail taken into it), and a point at each end whose legs leave it heading on
+  // along the trunk (within 45 degrees: the trunk stopped at a hump's junction short of the hip, or at
+  // the middle of a stubby body). Upright drawings (image y down) win near-ties.
   struct Candidate {
     double score = -INFINITY;
     std::vector<int> trunk;
@@ -116,12 +123,21 @@ BodyPlan body_plan(const Skeleton& s) {
     for (int e = 0; e < N; ++e)
       if (g.next[static_cast<size_t>(e)].size() == 1 && at(s, e).dot(down) >= ground - 0.1 * size) ++level;
     int at_a = 0, at_b = 0;
+    double first_leg = 1, last_leg = 0;
+    bool runs_on_a = false, runs_on_b = false;
     for (const Limb& l : limbs_of(trunk)) {
       const Eigen::Vector2d reach = at(s, l.end) - at(s, l.attach);
-      if (l.length < 0.3 * L || reach.norm() < 1e-9 || down.dot(reach) / reach.norm() < kLegCos) continue;
+      if (l.length < 0.3 * L || l.length < kLegAspect * l.r || reach.norm() < 1e-9 ||
+          down.dot(reach) / reach.norm() < kLegCos)
+        continue;
       const double x = (at(s, l.attach) - a).dot(u) / L;
       (x < 0.5 ? at_a : at_b) += 1;
+      first_leg = std::min(first_leg, x), last_leg = std::max(last_leg, x);
+      const Eigen::Vector2d step = at(s, l.first) - at(s, l.attach);
+      if (step.norm() > 0 && (x < 0.5 ? -1.0 : 1.0) * step.dot(u) / step.norm() > std::cos(M_PI / 4))
+        (x < 0.5 ? runs_on_a : runs_on_b) = true;
     }
+    const double past_legs = last_leg >= first_leg ? std::max(0.0, first_leg) + std::max(0.0, 1 - last_leg) : 0;
     double turn = 0;
     for (size_t k = 1; k + 1 < trunk.size(); ++k) {
       const Eigen::Vector2d in = at(s, trunk[k]) - at(s, trunk[k - 1]), out = at(s, trunk[k + 1]) - at(s, trunk[k]);
@@ -129,7 +145,8 @@ BodyPlan body_plan(const Skeleton& s) {
         turn = std::max(turn, std::acos(std::clamp(in.dot(out) / (in.norm() * out.norm()), -1.0, 1.0)));
     }
     return std::min(at_a, 2) + std::min(at_b, 2) + (at_a > 0 && at_b > 0 ? 2.0 : 0.0) + 4 * thick + std::min(level, 4) +
-           0.5 * L / size + (down.y() > 0 ? 0.3 : 0.0) - turn;
+           0.5 * L / size + (down.y() > 0 ? 0.3 : 0.0) - std::max(0.0, turn - M_PI / 9) - 2 * past_legs -
+           (runs_on_a ? 1.0 : 0.0) - (runs_on_b ? 1.0 : 0.0);
   };
   Candidate best, runner_up;
   std::vector<double> dist;
@@ -165,7 +182,8 @@ BodyPlan body_plan(const Skeleton& s) {
   auto along = [&](int node) { return (at(s, node) - a).dot(u) / L; };
   auto leg_shaped = [&](const Limb& l) {
     const Eigen::Vector2d reach = at(s, l.end) - at(s, l.attach);
-    return l.length >= 0.3 * L && reach.norm() > 1e-9 && plan.down.dot(reach) / reach.norm() >= kLegCos;
+    return l.length >= 0.3 * L && l.length >= kLegAspect * l.r && reach.norm() > 1e-9 &&
+           plan.down.dot(reach) / reach.norm() >= kLegCos;
   };
   // Feet stand on the ground: at each half of the trunk, the two leg-shaped ends that drop furthest, as long
   // as they drop at least half as far as the lowest (a tail hanging down, a grazing head, the strands of a

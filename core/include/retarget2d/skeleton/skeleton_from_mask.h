@@ -26,8 +26,9 @@ struct SkeletonOptions {
   // (a paw's toe).
   double fork = 2.5;
   // Junctions joined by a straight line shorter than this many r (the smaller of the two) are one
-  // junction found twice (method 2.2): merged at their mean.
-  double merge = 2.0;
+  // junction found twice (method 2.2): merged at their mean. At 1 each lies inside the other's inscribed
+  // disc; more would merge the hip and shoulder of a stubby body (a woolly camel, a cow) into one star.
+  double merge = 1.0;
   // A bone turning by more than this (degrees) gets a connection node there: knees, hocks.
   double bend = 28;
   // A limb whose thickness profile changes slope by more than this (r per unit length) gets a connection

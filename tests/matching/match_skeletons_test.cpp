@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <iostream>
+#include <algorithm>
 #include <map>
 
 using namespace retarget2d;
@@ -95,10 +96,59 @@ TEST(MatchSkeletons, EveryPairHasScoresAndAConfidenceAndNoNodeIsUsedTwice) {
     EXPECT_GE(p.confidence, 0);
     EXPECT_LE(p.confidence, 1);
     EXPECT_EQ(++used_a[p.reference], 1);
-    EXPECT_EQ(++used_b[p.target], 1);
+    if (!p.shared) {
+      EXPECT_EQ(++used_b[p.target], 1);
+    }
   }
-  // Every target node is matched or follows a matched one.
-  EXPECT_EQ(m.pairs.size() + m.followers.size(), b.nodes.size());
+  // A shared pair's target is an unshared pair's; every target node is matched or follows a matched one.
+  for (const auto& p : m.pairs)
+    if (p.shared) {
+      EXPECT_EQ(used_b.count(p.target), 1u) << p.reference;
+    }
+  EXPECT_EQ(used_b.size() + m.followers.size(), b.nodes.size());
+}
+
+// The same skeleton with connection node `c` dissolved into one bone.
+Skeleton without(Skeleton s, int c) {
+  std::vector<Skeleton::Bone> at, rest;
+  for (const auto& b : s.bones) (b.from == c || b.to == c ? at : rest).push_back(b);
+  EXPECT_EQ(at.size(), 2u);
+  Skeleton::Bone x = at[0], y = at[1];
+  if (x.from == c) std::swap(x.from, x.to), x.path = x.path.colwise().reverse().eval();
+  if (y.to == c) std::swap(y.from, y.to), y.path = y.path.colwise().reverse().eval();
+  Skeleton::Bone joined = x;
+  joined.to = y.to;
+  joined.path.resize(x.path.rows() + y.path.rows() - 1, 2);
+  joined.path << x.path, y.path.bottomRows(y.path.rows() - 1);
+  joined.radius.resize(0);
+  rest.push_back(joined);
+  for (size_t k = 0; k < rest.size(); ++k) rest[k].id = static_cast<int>(k);
+  s.bones = rest;
+  s.nodes.erase(std::find_if(s.nodes.begin(), s.nodes.end(), [&](const auto& n) { return n.id == c; }));
+  return s;
+}
+
+TEST(MatchSkeletons, AReferenceNodeTheTargetLacksGoesWithItsLimb) {
+  const Skeleton a = skeleton_of("horse");
+  const BodyPlan plan = body_plan(a);
+  int c = -1;
+  for (size_t n = 0; n < a.nodes.size() && c < 0; ++n)
+    if (a.nodes[n].label == 'C' && plan.role[n] == Role::FrontLeg) c = a.nodes[n].id;
+  ASSERT_GE(c, 0);
+  const Skeleton b = without(a, c);
+  const SkeletonMatch m = match_skeletons(a, b);
+  std::map<int, size_t> ia, ib;
+  for (size_t n = 0; n < a.nodes.size(); ++n) ia[a.nodes[n].id] = n;
+  for (size_t n = 0; n < b.nodes.size(); ++n) ib[b.nodes[n].id] = n;
+  // Every reference node is paired (the target lacks only c), and a shared pair stays within its limb.
+  EXPECT_EQ(m.pairs.size(), a.nodes.size());
+  int shared = 0;
+  for (const auto& p : m.pairs)
+    if (p.shared) {
+      EXPECT_EQ(m.target_plan.role[ib.at(p.target)], m.reference_plan.role[ia.at(p.reference)]);
+      ++shared;
+    }
+  EXPECT_GE(shared, 1);
 }
 
 TEST(MatchSkeletons, SkeletonsWithoutJunctionsStillGetABestEffortMatch) {

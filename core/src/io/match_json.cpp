@@ -35,7 +35,8 @@ std::string match_to_json(const Skeleton& reference, const Skeleton& target, con
                      {"step1", rounded(p.step1)},
                      {"step2", rounded(p.step2)},
                      {"score", rounded(p.score)},
-                     {"confidence", rounded(p.confidence)}});
+                     {"confidence", rounded(p.confidence)},
+                     {"shared", p.shared}});
   for (const auto& [t, f] : m.followers) followers.push_back({{"target", t}, {"follows", f}});
   const nlohmann::json out{
       {"format", "retarget2d.match/1"},

@@ -202,7 +202,8 @@ BodyPlan body_plan(const Skeleton& s) {
         const size_t i = group[k].second;
         bool same = false;
         for (size_t j = 0; j < k; ++j)
-          same = same || (at(s, limbs[i].end) - at(s, limbs[group[j].second].end)).norm() < 0.15 * L;
+          same = same || (leg[group[j].second] &&
+                          (at(s, limbs[i].end) - at(s, limbs[group[j].second].end)).norm() < 0.15 * L);
         leg[i] = group[k].first >= 0.5 * group[0].first && (same || feet < 2);
         foot[i] = leg[i] && !same;
         feet += foot[i];
@@ -315,9 +316,21 @@ BodyPlan body_plan(const Skeleton& s) {
     }
     mark(plan.head_tip, attach, Role::Head);
   }
-  if (tail >= 0)
-    plan.tail_tip = limbs[static_cast<size_t>(tail)].end,
-    mark(plan.tail_tip, limbs[static_cast<size_t>(tail)].attach, Role::Tail);
+  if (tail >= 0) {
+    const int attach = limbs[static_cast<size_t>(tail)].attach;
+    plan.tail_tip = limbs[static_cast<size_t>(tail)].end;
+    mark(plan.tail_tip, attach, Role::Tail);
+    // The other strands of a tail of hair: ends beyond the back whose path joins the tail's before the trunk.
+    for (size_t i = 0; i < limbs.size(); ++i) {
+      if (static_cast<int>(i) == tail || leg[i] || !beyond(i, false) || limbs[i].attach != attach) continue;
+      std::vector<double> d;
+      std::vector<int> p;
+      g.paths(limbs[i].end, d, p);
+      const int joined = p[static_cast<size_t>(attach)];
+      if (joined >= 0 && joined != limbs[i].end && plan.role[static_cast<size_t>(joined)] == Role::Tail)
+        mark(limbs[i].end, attach, Role::Tail);
+    }
+  }
   auto by_along = [&](int x, int y) { return plan.frame(x, 0) < plan.frame(y, 0); };
   std::sort(plan.front_feet.begin(), plan.front_feet.end(), by_along);
   std::sort(plan.hind_feet.begin(), plan.hind_feet.end(), by_along);

@@ -142,6 +142,22 @@ SkeletonMatch match_skeletons(const Skeleton& reference, const Skeleton& target,
   std::sort(rest.begin(), rest.end(), [](const Candidate& x, const Candidate& y) { return x.d < y.d; });
   for (const auto& c : rest) add(c.r, c.t);
 
+  // Reference nodes the target has no node for (a heel beside the toe, a fetlock node where the target's
+  // leg has none) go with the nearest matched node of their own limb: the reference side of the paper's
+  // followers.
+  std::vector<bool> shared(na, false);
+  {
+    std::vector<bool> matched(na, false);
+    for (size_t r = 0; r < na; ++r) matched[r] = partner[r] >= 0;
+    for (size_t r = 0; r < na; ++r) {
+      if (matched[r] || P.role[r] == Role::Other || P.role[r] == Role::Trunk) continue;
+      const std::vector<int> path = A.path_to(static_cast<int>(r), matched);
+      const int m = path.back();
+      if (path.size() > 1 && matched[static_cast<size_t>(m)] && P.role[static_cast<size_t>(m)] == P.role[r])
+        partner[r] = partner[static_cast<size_t>(m)], shared[r] = true;
+    }
+  }
+
   // Scores and confidence of every pair.
   const double plans = 0.5 + 0.5 * std::min(P.confidence, Q.confidence);
   for (size_t r = 0; r < na; ++r) {
@@ -149,6 +165,7 @@ SkeletonMatch match_skeletons(const Skeleton& reference, const Skeleton& target,
     if (t < 0) continue;
     NodePair p;
     p.reference = reference.nodes[r].id, p.target = target.nodes[static_cast<size_t>(t)].id;
+    p.shared = shared[r];
     p.step1 = 1 + 4 * angles_agreeing(A.leaving(static_cast<int>(r), P), B.leaving(t, Q), 50);
     p.step2 = 1 + 4 * std::exp(-3 * std::abs(A.length_sum(static_cast<int>(r)) - B.length_sum(t)));
     p.score = o.eta * p.step1 + o.gamma * p.step2;

@@ -202,7 +202,7 @@ void Retargeter::rematch() {
   const Eigen::Index nt = static_cast<Eigen::Index>(T.nodes.size());
   std::vector<int> ref_of(static_cast<size_t>(nt), -1); // target node index -> matched reference node index
   for (const auto& p : match_.pairs)
-    if (!parted.count(p.target)) ref_of[static_cast<size_t>(gt.index.at(p.target))] = gr.index.at(p.reference);
+    if (!p.shared && !parted.count(p.target)) ref_of[static_cast<size_t>(gt.index.at(p.target))] = gr.index.at(p.reference);
   const Eigen::MatrixX2d &RB = RB_, &TB = TB_;
 
   // Orientation: the orthogonal part of the least-squares linear map between matched nodes.

@@ -21,6 +21,9 @@ struct NodePair {
   double step1 = 0, step2 = 0;   // the paper's step scores, 1 to 5
   double score = 0;              // eta * step1 + gamma * step2
   double confidence = 0;         // 0 to 1: (step1 + step2) / 10, scaled down where a body plan is unsure
+  // The target node is another pair's too: this reference node has none of its own and goes with the
+  // nearest matched node of its limb (the heel beside a hoof's toe). The transfer reads only unshared pairs.
+  bool shared = false;
 };
 
 struct SkeletonMatch {
@@ -36,8 +39,9 @@ struct SkeletonMatch {
 // head beyond the front, tail beyond the back), which decides facing and flips; then the tips role to role
 // (head, tail, front and hind feet, in order along the trunk), the trunk's ends, the nodes along each
 // matched limb and along the trunk by normalised length, and what is left (ears, horns) by position in the
-// body frame within its role. Extra branches may stay unmatched; they never take a foot, the head or the
-// tail. Throws InputError when a fixed pair names a node that does not exist.
+// body frame within its role. Extra target branches may stay unmatched; they never take a foot, the head or
+// the tail. A reference node left over on a matched limb shares the partner of the nearest matched node
+// of that limb (flagged shared). Throws InputError when a fixed pair names a node that does not exist.
 SkeletonMatch match_skeletons(const Skeleton& reference, const Skeleton& target, const MatchOptions& options = {});
 
 } // namespace retarget2d

@@ -103,6 +103,7 @@ TransferScore score_transfer(const Retargeter& rt, const Sequence* truth) {
   std::vector<std::pair<int, int>> feet; // (reference node index, target vertex)
   const BodyPlan& tp = rt.match().target_plan;
   for (const auto& p : rt.match().pairs) {
+    if (p.shared) continue; // the transfer moves each target foot with its unshared partner
     const int t = gt.index.at(p.target);
     bool foot = false;
     for (const int f : tp.front_feet) foot |= f == t;

@@ -40,6 +40,7 @@ struct Side {
   Landmarks marks;
   double size = 1;
   cv::Mat picture; // BGRA
+  cv::Mat mask;    // CV_8U, the skeleton's
 };
 
 Landmarks from_json(const nlohmann::json& v) {
@@ -57,7 +58,22 @@ Landmarks from_json(const nlohmann::json& v) {
 
 Side side_of(const cv::Mat& mask, const Landmarks& marks, const cv::Mat& picture) {
   const cv::Rect box = cv::boundingRect(mask);
-  return {skeleton_from_mask(mask), marks, static_cast<double>(std::max(box.width, box.height) - 1), picture};
+  return {skeleton_from_mask(mask), marks, static_cast<double>(std::max(box.width, box.height) - 1), picture, mask};
+}
+
+// The drawing mirrored (k = 0) or turned clockwise by k quarter turns, its skeleton found anew.
+Side transformed(const Side& s, int k) {
+  const int w = s.mask.cols, h = s.mask.rows;
+  cv::Mat mask;
+  if (k == 0) cv::flip(s.mask, mask, 1);
+  if (k == 1) cv::rotate(s.mask, mask, cv::ROTATE_90_CLOCKWISE);
+  if (k == 2) cv::rotate(s.mask, mask, cv::ROTATE_180);
+  Landmarks marks = s.marks;
+  for (auto& [kind, p] : marks.items)
+    p = k == 0 ? Eigen::Vector2d(w - 1 - p.x(), p.y())
+        : k == 1 ? Eigen::Vector2d(h - 1 - p.y(), p.x())
+                 : Eigen::Vector2d(w - 1 - p.x(), h - 1 - p.y());
+  return side_of(mask, marks, cv::Mat());
 }
 
 // Overlays of every default match, for RETARGET2D_ARTIFACTS.
@@ -263,6 +279,25 @@ int main(int argc, char** argv) {
   }
   std::printf("body-plan tips right on the public drawings: %d/%d (short:%s)\n", tips.first, tips.second,
               missed.c_str());
+  // Invariance on the real drawings: each matched to its own mirror image and to itself turned by 90 and
+  // 180 degrees, the skeletons found anew from the flipped or turned masks.
+  {
+    const size_t keep = ranked.size();
+    int right[3] = {0, 0, 0}, reach[3] = {0, 0, 0};
+    std::string short_of[3];
+    for (const auto& [key, one] : sides)
+      for (int k = 0; k < 3; ++k) {
+        const Side other = transformed(one, k);
+        const auto [r, n] = score(match_skeletons(one.skeleton, other.skeleton), one, other);
+        right[k] += r, reach[k] += n;
+        if (r < n) short_of[k] += " " + key;
+      }
+    ranked.resize(keep);
+    const char* name[3] = {"mirror", "turned 90", "turned 180"};
+    for (int k = 0; k < 3; ++k)
+      std::printf("each public drawing onto itself %s: %d/%d (short:%s)\n", name[k], right[k], reach[k],
+                  short_of[k].c_str());
+  }
   if (const char* dir = std::getenv("RETARGET2D_ARTIFACTS")) {
     cv::imwrite(std::string(dir) + "/matches.png", contact_sheet(overlays, captions, 3, 700));
     std::printf("overlays: %s/matches.png\n", dir);

@@ -90,3 +90,15 @@ TEST(ContactSheet, LaysOutCellsWithCaptions) {
   EXPECT_GT(sheet.cols, 200);
   EXPECT_THROW(contact_sheet({}, {}, 2, 100), std::invalid_argument);
 }
+
+TEST(ContactSheet, ALongCaptionStaysInItsCell) {
+  const cv::Mat white(50, 50, CV_8UC3, cv::Scalar(255, 255, 255));
+  const cv::Mat sheet = contact_sheet({white, white}, {"mpeg7/horse-1.gif > mpeg7/camel-1.gif 3/4", ""}, 2, 100);
+  ASSERT_EQ(sheet.cols % 2, 0);
+  const cv::Mat left = sheet.colRange(0, sheet.cols / 2), right = sheet.colRange(sheet.cols / 2, sheet.cols);
+  cv::Mat gray;
+  cv::cvtColor(left, gray, cv::COLOR_BGR2GRAY);
+  EXPECT_GT(cv::countNonZero(gray < 128), 0) << "the caption is drawn";
+  cv::cvtColor(right, gray, cv::COLOR_BGR2GRAY);
+  EXPECT_EQ(cv::countNonZero(gray < 250), 0) << "and does not run into the next cell";
+}

@@ -33,9 +33,13 @@ cv::Mat contact_sheet(const std::vector<cv::Mat>& images, const std::vector<std:
       scaled.copyTo(dst);
     }
     if (i < captions.size() && !captions[i].empty()) {
-      const double font = caption_h / 30.0;
+      double font = caption_h / 30.0;
       int base = 0;
-      const cv::Size t = cv::getTextSize(captions[i], cv::FONT_HERSHEY_SIMPLEX, font, 1, &base);
+      cv::Size t = cv::getTextSize(captions[i], cv::FONT_HERSHEY_SIMPLEX, font, 1, &base);
+      if (t.width > cell) { // a long caption shrinks to its cell rather than run into the next one
+        font *= static_cast<double>(cell) / t.width;
+        t = cv::getTextSize(captions[i], cv::FONT_HERSHEY_SIMPLEX, font, 1, &base);
+      }
       const cv::Point at(static_cast<int>(i) % columns * cw + (cw - t.width) / 2,
                          static_cast<int>(i) / columns * ch + ch - pad - base / 2);
       cv::putText(sheet, captions[i], at, cv::FONT_HERSHEY_SIMPLEX, font, cv::Scalar(40, 40, 40), 1, cv::LINE_AA);

@@ -86,7 +86,7 @@ TEST(SkeletonFromMask, EndNodesMeetTheCastsGroundTruthEnds) {
     }
   std::cout << "cast: ends found " << cast.found << "/" << cast.ends << ", E near an end " << cast.near << "/" << cast.e
             << "; seeds 1-3: " << seeds.found << "/" << seeds.ends << ", " << seeds.near << "/" << seeds.e << "\n";
-  // Measured 60/61 and 60/62 for the cast, 161/184 and 164/174 for seeds 1 to 3 (see the README). The
+  // Measured 60/61 and 60/62 for the cast, 159/184 and 164/172 for seeds 1 to 3 (see the README). The
   // issue asks for every end of the cast.
   EXPECT_GE(cast.recall(), 0.88);
   EXPECT_GE(cast.precision(), 0.82);
@@ -127,7 +127,7 @@ TEST(SkeletonFromMask, LegsComeOutAsBranchesWithAConnectionNodeAtTheKnee) {
       }
     }
   std::cout << "legs with a connection node below their junction: " << with_knee << "/" << legs << "\n";
-  // Measured 102/115: bends (hocks) and thickness kinks (the knees of straight legs).
+  // Measured 103/113: bends (hocks) and thickness kinks (the knees of straight legs).
   EXPECT_GE(static_cast<double>(with_knee) / legs, 0.75);
 }
 

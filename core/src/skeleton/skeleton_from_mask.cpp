@@ -256,13 +256,15 @@ void fuse_twin_nodes(Skeleton& s) {
   s.nodes = nodes, s.bones = bones;
 }
 
-// True when the straight line from a to b stays inside the mask.
-bool chord_inside(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const cv::Mat& mask) {
+// True when the straight line from a to b stays inside the mask (`near`: the mask grown by a pixel, so
+// that a chord between two points on the outline, along a flat sole, does not depend on how its pixels
+// round: the same drawing mirrored rounded them the other way).
+bool chord_inside(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const cv::Mat& near) {
   const int steps = static_cast<int>(std::ceil((b - a).norm())) + 1;
   for (int i = 1; i < steps; ++i) {
     const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / steps);
     const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
-    if (x < 0 || y < 0 || x >= mask.cols || y >= mask.rows || !mask.at<uchar>(y, x)) return false;
+    if (x < 0 || y < 0 || x >= near.cols || y >= near.rows || !near.at<uchar>(y, x)) return false;
   }
   return true;
 }
@@ -273,6 +275,8 @@ bool chord_inside(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const cv::
 // lands on the tip's apex, not on a corner. Ends with a notch between them (two ears, a muzzle beside a
 // mane) are separate tips and stay.
 void merge_tip_clusters(Graph& g, const cv::Mat& mask, double fork) {
+  cv::Mat near;
+  cv::dilate(mask, near, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(3, 3)));
   for (bool changed = true; changed;) {
     changed = false;
     for (size_t n = 0; n < g.nodes.size(); ++n) {
@@ -289,7 +293,7 @@ void merge_tip_clusters(Graph& g, const cv::Mat& mask, double fork) {
       bool one_tip = true;
       for (size_t x = 0; x < ends.size() && one_tip; ++x)
         for (size_t y = x + 1; y < ends.size() && one_tip; ++y)
-          one_tip = chord_inside(tip(ends[x]), tip(ends[y]), mask);
+          one_tip = chord_inside(tip(ends[x]), tip(ends[y]), near);
       if (!one_tip) continue;
       // The apex: through the corners' middle (a hoof's sole, a round tail end), or at the one corner that
       // reaches clearly farthest from the limb coming in (a paw's toe). Distances are taken from a point

@@ -323,11 +323,8 @@ BodyPlan body_plan(const Skeleton& s) {
     // The other strands of a tail of hair: ends beyond the back whose path joins the tail's before the trunk.
     for (size_t i = 0; i < limbs.size(); ++i) {
       if (static_cast<int>(i) == tail || leg[i] || !beyond(i, false) || limbs[i].attach != attach) continue;
-      std::vector<double> d;
-      std::vector<int> p;
-      g.paths(limbs[i].end, d, p);
-      const int joined = p[static_cast<size_t>(attach)];
-      if (joined >= 0 && joined != limbs[i].end && plan.role[static_cast<size_t>(joined)] == Role::Tail)
+      const int joined = limbs[i].first;
+      if (joined != limbs[i].end && plan.role[static_cast<size_t>(joined)] == Role::Tail)
         mark(limbs[i].end, attach, Role::Tail);
     }
   }

@@ -86,7 +86,7 @@ TEST(SkeletonFromMask, EndNodesMeetTheCastsGroundTruthEnds) {
     }
   std::cout << "cast: ends found " << cast.found << "/" << cast.ends << ", E near an end " << cast.near << "/" << cast.e
             << "; seeds 1-3: " << seeds.found << "/" << seeds.ends << ", " << seeds.near << "/" << seeds.e << "\n";
-  // Measured 60/61 and 60/62 for the cast, 159/184 and 164/172 for seeds 1 to 3 (see the README). The
+  // Measured 61/61 and 61/62 for the cast, 164/184 and 163/171 for seeds 1 to 3 (see the README). The
   // issue asks for every end of the cast.
   EXPECT_GE(cast.recall(), 0.88);
   EXPECT_GE(cast.precision(), 0.82);
@@ -127,7 +127,7 @@ TEST(SkeletonFromMask, LegsComeOutAsBranchesWithAConnectionNodeAtTheKnee) {
       }
     }
   std::cout << "legs with a connection node below their junction: " << with_knee << "/" << legs << "\n";
-  // Measured 103/113: bends (hocks) and thickness kinks (the knees of straight legs).
+  // Measured 109/119: bends (hocks) and thickness kinks (the knees of straight legs).
   EXPECT_GE(static_cast<double>(with_knee) / legs, 0.75);
 }
 
@@ -242,7 +242,7 @@ TEST(SkeletonFromMask, RealDrawingsEndTheirLegsHeadAndTailInEndNodes) {
     cv::imwrite(std::string(dir) + "/skeletons-real.png", contact_sheet(overlays, captions, 6, 320));
   std::cout << "real drawings: ends found " << all.found << "/" << all.ends << ", heads " << heads << "/" << images
             << " (short:" << short_of << ")\n";
-  // Measured 130/137 ends within 8 % of the height, 24 of 24 heads (short: camel-2, camel-4, cattle-4, whose
+  // Measured 131/137 ends within 8 % of the height, 24 of 24 heads (short: camel-2, camel-4, cattle-4, whose
   // front hooves lie on the image border, and dog-4).
   EXPECT_GE(all.recall(), 0.94);
   EXPECT_GE(heads, images - 2);

@@ -296,20 +296,23 @@ void merge_tip_clusters(Graph& g, const cv::Mat& mask, double fork) {
           one_tip = chord_inside(tip(ends[x]), tip(ends[y]), near);
       if (!one_tip) continue;
       // The apex: through the corners' middle (a hoof's sole, a round tail end), or at the one corner that
-      // reaches clearly farthest from the limb coming in (a paw's toe). Distances are taken from a point
-      // two tip radii up that limb, not from the tip's centre, where toe, heel and sole are all alike.
+      // reaches clearly further past the junction's disc than any other (a paw's toe: the heel's corners
+      // reach only to the disc's rim, the toe a tip radius or more past it). Measured from a point up the
+      // limb instead, the heel of a hind paw slanting back won over its toe.
       const Eigen::Vector2d j = g.nodes[n].p;
-      const Eigen::Vector2d up = along(g.from(others[0], static_cast<int>(n)).path, 2 * g.nodes[n].r);
-      Eigen::Vector2d mid = Eigen::Vector2d::Zero(), far = tip(ends[0]);
-      double mean = 0;
+      const double r = g.nodes[n].r;
+      Eigen::Vector2d mid = Eigen::Vector2d::Zero();
+      double first = -INFINITY, second = -INFINITY;
+      int toe = -1;
       for (const int i : ends) {
         mid += tip(i) / static_cast<double>(ends.size());
-        mean += (tip(i) - up).norm() / static_cast<double>(ends.size());
-        if ((tip(i) - up).norm() > (far - up).norm()) far = tip(i);
+        const double reach = (tip(i) - j).norm() - r;
+        if (reach > first) second = first, first = reach, toe = i;
+        else second = std::max(second, reach);
         g.bones[i].alive = false;
         g.nodes[g.bones[i].a == static_cast<int>(n) ? g.bones[i].b : g.bones[i].a].alive = false;
       }
-      if ((far - up).norm() > 1.05 * mean) mid = far;
+      if (first - second > 0.5 * r) mid = tip(toe);
       if ((mid - j).norm() <= 0) continue;
       const Eigen::Vector2d apex = run_to_outline(j, (mid - j).normalized(), mask);
       const int e = static_cast<int>(g.nodes.size());

@@ -22,8 +22,8 @@ struct SkeletonOptions {
   double area = 0.03;
   // End branches shorter than this many r, out of a junction with only one other bone, whose ends see
   // each other across the shape, are the corners of one tip (a flat hoof, a paw): one branch replaces
-  // them, to the middle of the tip's corners, or to the corner reaching clearly farthest from the limb
-  // (a paw's toe).
+  // them, to the middle of the tip's corners, or to the corner reaching clearly furthest past the
+  // junction's disc (a paw's toe).
   double fork = 2.5;
   // Junctions joined by a straight line shorter than this many r (the smaller of the two) are one
   // junction found twice (method 2.2): merged at their mean. At 1 each lies inside the other's inscribed

@@ -159,7 +159,7 @@ TEST(SkeletonFromMask, NodesCarryThicknessAndBonesFollowTheShape) {
 }
 
 TEST(SkeletonFromMask, HalfAndDoubleResolutionGiveNearlyTheSameGraph) {
-  int stable = 0, total = 0;
+  int stable = 0, same = 0;
   for (const std::string& animal : animal_names()) {
     std::vector<Skeleton> s;
     for (const int width : {500, 1000, 2000})
@@ -173,12 +173,12 @@ TEST(SkeletonFromMask, HalfAndDoubleResolutionGiveNearlyTheSameGraph) {
         worst = std::max(worst, std::labs(count(x, 'A') - count(y, 'A')) + std::labs(count(x, 'C') - count(y, 'C')) +
                                     std::labs(count(x, 'E') - count(y, 'E')));
     std::cout << animal << ": " << counts(s[0]) << " | " << counts(s[1]) << " | " << counts(s[2]) << "\n";
-    stable += worst <= 2, ++total;
-    EXPECT_LE(worst, 3) << animal;
+    stable += worst <= 1, same += worst == 0;
+    EXPECT_LE(worst, 2) << animal;
   }
-  // Measured: all 8 within 1 node, 2 identical; full and double size agree on 7 (the issue asks for all 8
-  // identical; see the README).
-  EXPECT_GE(stable, 7) << "characters whose node counts differ by 2 or less across half, full and double size";
+  // Measured: all 8 within 1 node, 6 identical (the issue asks for all 8 identical; see the README).
+  EXPECT_GE(stable, 7) << "characters whose node counts differ by 1 or less across half, full and double size";
+  EXPECT_GE(same, 5) << "characters with the same node counts at half, full and double size";
 }
 
 TEST(SkeletonFromMask, AMeshGivesTheSkeletonOfItsImage) {

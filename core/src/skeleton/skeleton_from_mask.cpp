@@ -537,11 +537,13 @@ void split_at_kinks(Graph& g, double kink, double limb, double circle) {
     // comes out of, would give the strongest kink of all, at the body's edge, not at the knee.
     size_t lo = 0;
     while (lo + 1 < m && b.r[lo] > 1.3 * median) ++lo;
-    // Least-squares line through (arc, r) over [from, to): slope and squared residual.
-    auto fit = [&](size_t from, size_t to, double& slope) {
+    // Least-squares line through (arc, r) over [from, to): slope and squared residual. The straight run to
+    // the outline carries no thickness; with `cap`, neither do the points inside a rounded tip's cap
+    // (within their own radius of the end), where the radius shrinks into the tip.
+    auto fit = [&](size_t from, size_t to, double& slope, bool cap) {
       double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
       for (size_t k = from; k < to; ++k) {
-        if (b.r[k] <= 0) continue; // the straight run to the outline carries no thickness
+        if (b.r[k] <= 0 || (cap && arc.back() - arc[k] < 1.2 * b.r[k])) continue;
         n += 1, sx += arc[k], sy += b.r[k], sxx += arc[k] * arc[k], sxy += arc[k] * b.r[k], syy += b.r[k] * b.r[k];
       }
       if (n < 3 || n * sxx - sx * sx <= 0) return std::numeric_limits<double>::infinity();
@@ -550,19 +552,25 @@ void split_at_kinks(Graph& g, double kink, double limb, double circle) {
       return syy - 2 * slope * sxy - 2 * icpt * sy + slope * slope * sxx + 2 * slope * icpt * sx + n * icpt * icpt;
     };
     const double ra = circle * g.nodes[b.a].r, rb = circle * g.nodes[b.b].r;
-    double best = INFINITY, best_slopes = 0;
+    double best = INFINITY;
     size_t at = 0;
     for (size_t k = lo + 2; k + 2 < m; ++k) {
       const double own = circle * b.r[k];
       if (arc[k] < std::max(ra, own) || arc[k] - arc[lo] < own || arc.back() - arc[k] < std::max(rb, own)) continue;
       double s1 = 0, s2 = 0;
-      const double e = fit(lo, k + 1, s1) + fit(k, m, s2);
-      if (e < best) best = e, at = k, best_slopes = std::abs(s1 - s2);
+      const double e = fit(lo, k + 1, s1, false) + fit(k, m, s2, false);
+      if (e < best) best = e, at = k;
     }
+    // The kink's strength leaves the cap out: how deep the medial axis reaches into a cap depends on the
+    // resolution, and its shrinking radius would read as the strongest kink of all (a knee in a tail or
+    // an antler tine at one size only). Where the knee goes still uses every point.
+    double s1 = 0, s2 = 0;
+    const bool both = at > 0 && std::isfinite(fit(lo, at + 1, s1, true)) && std::isfinite(fit(at, m, s2, true));
+    const double slopes = both ? std::abs(s1 - s2) : 0;
     // Above a fetlock or hock only a long bone has a knee to find: a kink alone there is more often the
     // thickness of a tail or a neck wavering.
     const bool long_bone = arc.back() - arc[lo] > limb * median;
-    if (at == 0 || !(long_bone || (tip && best_slopes > kink))) continue;
+    if (at == 0 || !(long_bone || (tip && slopes > kink))) continue;
     g.bones[i].alive = false;
     const int c = static_cast<int>(g.nodes.size());
     g.nodes.push_back({b.path[at], b.r[at], true});

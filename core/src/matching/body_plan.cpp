@@ -293,13 +293,15 @@ BodyPlan body_plan(const Skeleton& s) {
   if (head >= 0) {
     // The head is the biggest limb at the front; its tip is the muzzle, the end of that head whose last
     // stretch (from the junction it leaves, through any connection nodes) is thickest (length * r^2): ears,
-    // horns and antlers end in thin stretches.
+    // horns and antlers end in thin stretches. A muzzle does not point backwards (an ear standing up and
+    // back from the crown was the longer, thicker stretch on the GLID deer): forward ends come first.
     const int attach = limbs[static_cast<size_t>(head)].attach;
-    double top = -1;
+    std::pair<bool, double> top{false, -1.0};
     for (size_t i = 0; i < limbs.size(); ++i) {
       const Limb& l = limbs[i];
       if (l.attach != attach || !stands_out(i, true)) continue;
       double length = 0, area = 0;
+      int stop = l.end; // the junction (or attach) the last stretch leaves
       for (int n = l.end, from = -1; n >= 0;) {
         int next = -1;
         for (const Link& k : g.next[static_cast<size_t>(n)])
@@ -309,9 +311,11 @@ BodyPlan body_plan(const Skeleton& s) {
             break;
           }
         from = n, n = next;
+        if (n >= 0) stop = n;
         if (n < 0 || g.next[static_cast<size_t>(n)].size() != 2 || n == attach) break;
       }
-      const double r = length > 0 ? area / length : 0, big = length * r * r;
+      const double r = length > 0 ? area / length : 0;
+      const std::pair<bool, double> big{(at(s, l.end) - at(s, stop)).dot(u) >= 0, length * r * r};
       if (big > top) top = big, plan.head_tip = l.end;
     }
     mark(plan.head_tip, attach, Role::Head);

@@ -95,7 +95,7 @@ BodyPlan body_plan(const Skeleton& s) {
   // path that turns by more than 20 degrees at a junction (withers into a thick neck) pays a point per
   // radian of the sharpest turn past that, or a neck as thick as the body wins on length. The trunk runs
   // from hip to shoulder, no further and no shorter: it pays two points per trunk length that reaches past
-  // the last legs (a neck or tail taken into it), and a point at each end whose legs leave it heading on
+  // the last legs (a neck or tail taken into it), and a point at each end whose feet leave it heading on
   // along the trunk (within 45 degrees: the trunk stopped at a hump's junction short of the hip, or at
   // the middle of a stubby body). Upright drawings (image y down) win near-ties.
   struct Candidate {
@@ -125,6 +125,7 @@ BodyPlan body_plan(const Skeleton& s) {
     int at_a = 0, at_b = 0;
     double first_leg = 1, last_leg = 0;
     bool runs_on_a = false, runs_on_b = false;
+    std::vector<std::pair<double, bool>> runs[2]; // per end: each leg's drop, and whether it runs on
     for (const Limb& l : limbs_of(trunk)) {
       const Eigen::Vector2d reach = at(s, l.end) - at(s, l.attach);
       if (l.length < 0.3 * L || l.length < kLegAspect * l.r || reach.norm() < 1e-9 ||
@@ -134,8 +135,15 @@ BodyPlan body_plan(const Skeleton& s) {
       (x < 0.5 ? at_a : at_b) += 1;
       first_leg = std::min(first_leg, x), last_leg = std::max(last_leg, x);
       const Eigen::Vector2d step = at(s, l.first) - at(s, l.attach);
-      if (step.norm() > 0 && (x < 0.5 ? -1.0 : 1.0) * step.dot(u) / step.norm() > std::cos(M_PI / 4))
-        (x < 0.5 ? runs_on_a : runs_on_b) = true;
+      const bool runs_on = step.norm() > 0 && (x < 0.5 ? -1.0 : 1.0) * step.dot(u) / step.norm() > std::cos(M_PI / 4);
+      runs[x < 0.5 ? 0 : 1].emplace_back(down.dot(reach), runs_on);
+    }
+    // Only the feet, the two legs that drop furthest at an end, say where the trunk ends (a tail hanging
+    // from the rump would say the trunk stops short of it).
+    for (int end = 0; end < 2; ++end) {
+      std::sort(runs[end].rbegin(), runs[end].rend());
+      for (size_t k = 0; k < runs[end].size() && k < 2; ++k)
+        if (runs[end][k].second) (end == 0 ? runs_on_a : runs_on_b) = true;
     }
     const double past_legs = last_leg >= first_leg ? std::max(0.0, first_leg) + std::max(0.0, 1 - last_leg) : 0;
     double turn = 0;

@@ -86,16 +86,16 @@ TEST(SkeletonFromMask, EndNodesMeetTheCastsGroundTruthEnds) {
     }
   std::cout << "cast: ends found " << cast.found << "/" << cast.ends << ", E near an end " << cast.near << "/" << cast.e
             << "; seeds 1-3: " << seeds.found << "/" << seeds.ends << ", " << seeds.near << "/" << seeds.e << "\n";
-  // Measured 61/61 and 61/62 for the cast, 164/184 and 163/171 for seeds 1 to 3 (see the README). The
+  // Measured 62/62 and 62/62 for the cast, 166/187 and 165/171 for seeds 1 to 3 (see the README). The
   // issue asks for every end of the cast.
-  EXPECT_GE(cast.recall(), 0.88);
-  EXPECT_GE(cast.precision(), 0.82);
+  EXPECT_GE(cast.recall(), 0.95);
+  EXPECT_GE(cast.precision(), 0.95);
   EXPECT_GE(seeds.recall(), 0.78);
   EXPECT_GE(seeds.precision(), 0.74);
 }
 
 TEST(SkeletonFromMask, LegsComeOutAsBranchesWithAConnectionNodeAtTheKnee) {
-  int legs = 0, with_knee = 0;
+  int legs = 0, with_knee = 0, cast_legs = 0, cast_knees = 0;
   for (const std::string& animal : animal_names())
     for (unsigned seed = 0; seed < 4; ++seed) {
       const DrawnCharacter c = draw_character(animal_anatomy(animal, seed), 800);
@@ -124,11 +124,14 @@ TEST(SkeletonFromMask, LegsComeOutAsBranchesWithAConnectionNodeAtTheKnee) {
           ++knees;
         }
         with_knee += knees > 0;
+        if (seed == 0) ++cast_legs, cast_knees += knees > 0;
       }
     }
-  std::cout << "legs with a connection node below their junction: " << with_knee << "/" << legs << "\n";
-  // Measured 109/119: bends (hocks) and thickness kinks (the knees of straight legs).
+  std::cout << "legs with a connection node below their junction: " << with_knee << "/" << legs << " (the cast "
+            << cast_knees << "/" << cast_legs << ")\n";
+  // Measured 109/119 and the cast 32/32: bends (hocks) and thickness kinks (the knees of straight legs).
   EXPECT_GE(static_cast<double>(with_knee) / legs, 0.75);
+  EXPECT_EQ(cast_knees, cast_legs);
 }
 
 TEST(SkeletonFromMask, TheCommittedPictureOfTheCastsSkeletonsIsCurrent) {

@@ -77,7 +77,8 @@ TEST(Character, SeedsReachFromStandingToAFullGallop) {
 TEST(Character, EverySeedMeshesIntoOneComponentWithJointsInside) {
   for (const std::string& animal : animal_names())
     for (unsigned seed = 0; seed < 12; ++seed) {
-      const DrawnCharacter c = draw_character(animal_anatomy(animal, seed), 600);
+      const Anatomy anatomy = animal_anatomy(animal, seed);
+      const DrawnCharacter c = draw_character(anatomy, 600);
       Image im{c.image, true};
       const ForegroundMask fg = foreground_mask(im);
       const ImageMesh m = mesh_from_foreground(fg, c.image.cols, c.image.rows, {});
@@ -85,7 +86,8 @@ TEST(Character, EverySeedMeshesIntoOneComponentWithJointsInside) {
       for (const auto& [name, p] : c.joints)
         EXPECT_GT(fg.mask.at<uchar>(static_cast<int>(p.y()), static_cast<int>(p.x())), 0)
             << animal << " seed " << seed << ": " << name << " outside the silhouette";
-      // Every tip sits on the drawn outline: opaque two pixels in from it, towards its joint.
+      // Every tip sits on the drawn outline: opaque two pixels in from it, towards its joint (a carried
+      // shape's, a hump's, towards the joint it is carried by).
       std::vector<std::pair<Eigen::Vector2d, std::string>> tips{{c.head_tip, "nose"},
                                                                 {c.tail_tip, "tail_tip"},
                                                                 {c.front_hooves[0], "foot_front_near"},
@@ -93,7 +95,8 @@ TEST(Character, EverySeedMeshesIntoOneComponentWithJointsInside) {
                                                                 {c.hind_hooves[0], "foot_hind_near"},
                                                                 {c.hind_hooves[1], "foot_hind_far"}};
       for (const auto& [name, p] : c.extras) tips.emplace_back(p, name);
-      for (const auto& [tip, joint] : tips) {
+      for (const auto& [tip, name] : tips) {
+        const std::string joint = c.joints.count(name) ? name : anatomy.segments[segment_index(anatomy, name)].parent;
         const Eigen::Vector2d inside = tip + 2.0 * (c.joints.at(joint) - tip).normalized();
         EXPECT_GT(fg.mask.at<uchar>(static_cast<int>(inside.y()), static_cast<int>(inside.x())), 0)
             << animal << " seed " << seed << ": tip of " << joint;

@@ -135,6 +135,7 @@ Build camel() {
   b.colours = {cv::Scalar(95, 160, 205), cv::Scalar(70, 125, 170), cv::Scalar(45, 55, 70), cv::Scalar(55, 95, 135),
                cv::Scalar(170, 205, 230)};
   b.before_head.push_back(feature("hump", "withers", 0.5, 0.14, 0.12, -90, 0.24, 0.17, Tone::Coat));
+  b.before_head.back().landmark = true;
   return b;
 }
 

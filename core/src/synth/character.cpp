@@ -164,6 +164,8 @@ DrawnCharacter draw_character(const Anatomy& a, int width) {
   for (const auto& s : a.segments)
     if (s.bone && !has_child[s.name] && s.name != "nose" && s.name != "tail_tip" && !is_foot(s.name))
       out.extras[s.name] = tip(s.name);
+  for (const auto& s : a.segments)
+    if (!s.bone && s.landmark) out.extras[s.name] = tip(s.name);
   return out;
 }
 

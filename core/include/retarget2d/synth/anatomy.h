@@ -26,6 +26,9 @@ struct Anatomy {
     bool bone = true;
     double along = 1;  // where it starts on the parent's segment: 0 at its start, 1 at the parent joint
     double offset = 0; // and how far off that segment's axis, to its left (up, when it points forward)
+    // A carried shape whose far end sticks out as a tip of its own (a camel's hump, as the shared camels'
+    // landmarks list "hump_top"): its end is among the drawn character's extras.
+    bool landmark = false;
   };
   std::string animal;
   std::vector<Segment> segments; // parents before children; within a layer, in drawing order

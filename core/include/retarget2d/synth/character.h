@@ -16,7 +16,7 @@ struct DrawnCharacter {
   std::map<std::string, Eigen::Vector2d> joints; // every named joint, pixels
   std::vector<std::string> node_names;           // the joint each skeleton node (by id) stands for
   // Semantic points in the shared landmark format, on the drawn outline: the tips of the nose, the tail
-  // and each foot (near first), and in `extras` every other tip that sticks out (ears, horns, antlers).
+  // and each foot (near first), and in `extras` every other tip that sticks out (ears, horns, antlers, a hump).
   Eigen::Vector2d head_tip, tail_tip;
   std::vector<Eigen::Vector2d> front_hooves, hind_hooves;
   std::map<std::string, Eigen::Vector2d> extras;

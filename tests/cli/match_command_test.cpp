@@ -4,7 +4,10 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <iostream>
 
 using namespace retarget2d;
 
@@ -56,4 +59,29 @@ TEST(CliMatch, BadInputIsExitCodeTwoWithNothingWritten) {
                                      "/characters/camel/image.png' -o " + tmp.file("m.json"));
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_FALSE(std::filesystem::exists(tmp.file("m.json")));
+}
+
+// The measure the matching is judged by, `../shared/tools/match_accuracy.py --program`, run on the built
+// program: it must read what the project's own table (tests/bench/match_table) reads.
+TEST(CliMatch, TheSharedAccuracyToolScoresThePublicPairsAsTheTableDoes) {
+  RETARGET2D_SHARED_DATA_OR_SKIP(data);
+  const std::string tool = data + "/../tools/match_accuracy.py";
+  if (!std::filesystem::exists(tool)) GTEST_SKIP() << tool << " is absent";
+  // Debian's Python, where scripts/setup installs numpy and OpenCV for it.
+  if (std::system("/usr/bin/python3 -c 'import numpy, cv2' >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "/usr/bin/python3 lacks numpy or cv2 (python3-numpy, python3-opencv)";
+  test::TempDir tmp;
+  const std::string cmd = "cd '" + tmp.path() + "' && /usr/bin/python3 '" + tool + "' --data '" + data +
+                          "' --program '" + test::cli_path() + "' >out.txt 2>err.txt";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "the tool failed; see " << tmp.file("err.txt");
+  std::ifstream f(tmp.file("out.txt"));
+  std::string line, last;
+  while (std::getline(f, line))
+    if (line.find("landmarks right on") != std::string::npos) last = line;
+  int right = 0, total = 0;
+  ASSERT_EQ(std::sscanf(last.c_str(), "%d/%d", &right, &total), 2) << last;
+  std::cout << last << "\n";
+  // Measured 100/111 (0.901), as the table's default column; the goal is 90 %.
+  EXPECT_EQ(total, 111);
+  EXPECT_GE(right, 98);
 }

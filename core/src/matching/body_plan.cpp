@@ -329,6 +329,15 @@ BodyPlan body_plan(const Skeleton& s) {
     mark(plan.head_tip, attach, Role::Head);
   }
   if (tail >= 0) {
+    // Strands of one tail of hair (leaving the trunk by the same bone, as long within a tenth): the tip
+    // ends the one reaching furthest from where they leave, not the one splayed furthest back.
+    // (Bumps along a tail are shorter strands and stay out.)
+    const Limb t = limbs[static_cast<size_t>(tail)];
+    auto reach = [&](size_t i) { return (at(s, limbs[i].end) - at(s, t.attach)).norm(); };
+    for (size_t i = 0; i < limbs.size(); ++i)
+      if (!leg[i] && beyond(i, false) && limbs[i].attach == t.attach && limbs[i].first == t.first &&
+          std::abs(limbs[i].length - t.length) < 0.1 * t.length && reach(i) > reach(static_cast<size_t>(tail)))
+        tail = static_cast<int>(i);
     const int attach = limbs[static_cast<size_t>(tail)].attach;
     plan.tail_tip = limbs[static_cast<size_t>(tail)].end;
     mark(plan.tail_tip, attach, Role::Tail);

@@ -46,7 +46,9 @@ int mesh_command(const MeshArgs& args) {
         {"holes", q.holes},
         {"manifold", q.manifold},
         {"coverage", q.area / result.foreground.area},
-        {"foreground", result.foreground.source == ForegroundMask::Source::Alpha ? "alpha" : "colour"},
+        {"foreground", result.foreground.source == ForegroundMask::Source::Alpha    ? "alpha"
+                        : result.foreground.source == ForegroundMask::Source::Colour ? "colour"
+                                                                                     : "strokes"},
         {"foreground_area", result.foreground.area},
         {"holes_filled", result.foreground.holes_filled},
         {"touches_border", result.foreground.touches_border},

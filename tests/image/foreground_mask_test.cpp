@@ -6,6 +6,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <iostream>
+
 using namespace retarget2d;
 
 namespace {
@@ -96,4 +98,31 @@ TEST(ForegroundMask, RefusesImagesWithNoForegroundOrNothingElse) {
   full.at<cv::Vec4b>(0, 0)[3] = 0;
   for (int i = 0; i < 10; ++i) full.at<cv::Vec4b>(0, i)[3] = 0;
   EXPECT_THROW(foreground_mask(Image{full, true}), InputError);
+}
+
+// A character drawn in strokes on paper (a child's drawing): its silhouette is what the strokes enclose,
+// even where the pen went light and where a stroke stops short of the next.
+TEST(ForegroundMask, ALineDrawingIsTheRegionItsStrokesEnclose) {
+  const cv::Mat filled = truth(400);
+  cv::Mat edge;
+  cv::morphologyEx(filled, edge, cv::MORPH_GRADIENT, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(3, 3)));
+  cv::Mat paper(filled.size(), CV_8UC3, cv::Scalar(225, 235, 240));
+  paper.setTo(cv::Scalar(120, 90, 200), edge);
+  const cv::Rect light(0, 0, paper.cols / 3, paper.rows), gap(paper.cols / 2, 0, 2, paper.rows);
+  paper(light).setTo(cv::Scalar(185, 175, 225), edge(light)); // a lighter pen on the left
+  paper(gap).setTo(cv::Scalar(225, 235, 240));                // strokes broken along one column
+  const ForegroundMask m = foreground_mask(opaque(paper));
+  EXPECT_EQ(m.source, ForegroundMask::Source::Strokes);
+  // Measured 0.948: the silhouette takes in the strokes, which straddle the true outline.
+  EXPECT_GT(iou(m.mask, filled), 0.93);
+}
+
+TEST(ForegroundMask, TheAnimatedDrawingsChildsDrawingGivesItsOwnMask) {
+  RETARGET2D_SHARED_DATA_OR_SKIP(data);
+  const std::string dir = data + "/animated_drawings/characters/char6/";
+  const ForegroundMask m = foreground_mask(read_image(dir + "texture.png"));
+  const cv::Mat given = cv::imread(dir + "mask.png", cv::IMREAD_GRAYSCALE) > 127;
+  EXPECT_EQ(m.source, ForegroundMask::Source::Strokes);
+  std::cout << "char6 strokes against its mask.png: IoU " << iou(m.mask, given) << "\n";
+  EXPECT_GT(iou(m.mask, given), 0.9); // measured 0.957
 }

@@ -17,6 +17,9 @@ constexpr double kMeaningfulAlphaFraction = 0.001;
 constexpr double kMinColourDifference = 24;
 // A character that fills more of its image than this has no outline to trace.
 constexpr double kMaxForegroundFraction = 0.995;
+// A mark enclosing more than this many times its own area is a drawing's strokes, not its filled shape (a
+// filled silhouette's holes, an eye or the gap inside a curled tail, add a few percent).
+constexpr double kStrokeEnclosure = 2;
 // Fewer foreground pixels than this cannot carry a mesh of quality triangles.
 constexpr double kMinForegroundPixels = 64;
 
@@ -48,20 +51,50 @@ cv::Vec3b border_colour(const cv::Mat& bgr) {
   return out;
 }
 
-cv::Mat colour_mask(const cv::Mat& bgra) {
+// How far each pixel's colour is from the background's (the median of the image border): the largest
+// channel difference, so a red character on a green background counts as much as black on white.
+cv::Mat colour_difference(const cv::Mat& bgra) {
   cv::Mat bgr;
   cv::cvtColor(bgra, bgr, cv::COLOR_BGRA2BGR);
   const cv::Vec3b bg = border_colour(bgr);
   cv::Mat diff;
   cv::absdiff(bgr, cv::Scalar(bg[0], bg[1], bg[2]), diff);
-  // Largest channel difference, so a red character on a green background counts as much as black on white.
   std::vector<cv::Mat> ch;
   cv::split(diff, ch);
-  cv::Mat d = cv::max(cv::max(ch[0], ch[1]), ch[2]);
+  return cv::max(cv::max(ch[0], ch[1]), ch[2]);
+}
+
+// Foreground where the difference passes Otsu's threshold on it (never under kMinColourDifference);
+// `otsu` gets the threshold used.
+cv::Mat colour_mask(const cv::Mat& d, double& otsu) {
   cv::Mat mask;
-  const double otsu = cv::threshold(d, mask, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
-  if (otsu < kMinColourDifference) cv::threshold(d, mask, kMinColourDifference, 255, cv::THRESH_BINARY);
+  otsu = std::max(kMinColourDifference, cv::threshold(d, mask, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU));
+  cv::threshold(d, mask, otsu, 255, cv::THRESH_BINARY);
   return mask;
+}
+
+// `mask` with every hole filled: what its outer outline encloses.
+cv::Mat enclosed(const cv::Mat& mask) {
+  cv::Mat padded;
+  cv::copyMakeBorder(mask, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  cv::floodFill(padded, cv::Point(0, 0), 128);
+  return (padded != 128)(cv::Rect(1, 1, mask.cols, mask.rows));
+}
+
+// A character drawn in strokes on paper (a child's drawing, a sketch): the region its strokes enclose.
+// Strokes fade where the pen went light, so ink counts from half the threshold that found the darkest of
+// them; the strokes grow by a hundredth of the image, bridging gaps where one stops short of the next,
+// the inside is filled, and the region shrinks back by as much (a closing of the filled region: closing
+// the thin strokes alone leaves their gaps open).
+cv::Mat stroke_region(const cv::Mat& d, double otsu) {
+  cv::Mat ink;
+  cv::threshold(d, ink, std::max(kMinColourDifference, 0.5 * otsu), 255, cv::THRESH_BINARY);
+  const int k = 2 * std::max(1, static_cast<int>(0.005 * std::max(d.cols, d.rows))) + 1;
+  const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k));
+  cv::dilate(ink, ink, disc);
+  cv::Mat region;
+  cv::erode(enclosed(ink), region, disc, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, 0);
+  return region;
 }
 
 // Fills the background components enclosed by the character that are smaller than `max_area`. Background
@@ -111,8 +144,16 @@ ForegroundMask foreground_mask(const Image& image, const MaskOptions& options) {
   ForegroundMask out;
   cv::Mat raw = image.has_alpha ? alpha_mask(image.bgra) : cv::Mat();
   const bool use_alpha = !raw.empty();
-  if (!use_alpha) raw = colour_mask(image.bgra);
   out.source = use_alpha ? ForegroundMask::Source::Alpha : ForegroundMask::Source::Colour;
+  if (!use_alpha) {
+    const cv::Mat d = colour_difference(image.bgra);
+    double otsu = 0;
+    raw = colour_mask(d, otsu);
+    // Strokes, not a filled shape: what the strokes enclose is more than twice the largest mark itself.
+    const cv::Mat region = largest_component(stroke_region(d, otsu));
+    if (cv::countNonZero(region) > kStrokeEnclosure * cv::countNonZero(largest_component(raw)))
+      raw = region, out.source = ForegroundMask::Source::Strokes;
+  }
 
   const double raw_count = cv::countNonZero(raw);
   if (raw_count < kMinForegroundPixels)

@@ -37,7 +37,7 @@ TargetCharacter target_from_image(const Image& image, const std::string& name, c
     out.mesh = mesh_from_foreground(cut, image.bgra.cols, image.bgra.rows, options);
     out.skeleton = first;
     out.texture = image.bgra;
-    if (whole.source == ForegroundMask::Source::Colour) {
+    if (whole.source != ForegroundMask::Source::Alpha) {
       // The mask's edge softened by about a pixel, as a drawing's own alpha would be.
       std::vector<cv::Mat> channels;
       cv::split(image.bgra, channels);

@@ -10,7 +10,9 @@ struct MaskOptions {
 };
 
 struct ForegroundMask {
-  enum class Source { Alpha, Colour };
+  // Alpha: the drawing's alpha channel; Colour: the pixels that differ from the background; Strokes: the
+  // region a drawing's strokes enclose (a line drawing on paper).
+  enum class Source { Alpha, Colour, Strokes };
   cv::Mat mask; // height by width CV_8U, 255 on the character: its largest component, small holes filled
   Source source = Source::Alpha;
   int holes_filled = 0; // holes under MaskOptions::fill_hole_fraction that were filled
@@ -22,7 +24,8 @@ struct ForegroundMask {
 // The character's silhouette. The alpha channel decides where it is meaningful (some pixels transparent);
 // otherwise the background colour is the median of the image border and a pixel is foreground when its
 // colour differs from it by more than Otsu's threshold on that difference, so white-on-black and
-// black-on-white silhouettes both work. Throws InputError (without a file name) when there is no
+// black-on-white silhouettes both work; where those pixels are strokes that enclose far more than they
+// cover (a line drawing), the character is what they enclose. Throws InputError (without a file name) when there is no
 // foreground or nothing but foreground.
 ForegroundMask foreground_mask(const Image& image, const MaskOptions& options = {});
 

@@ -1,4 +1,5 @@
 #include "retarget2d/error.h"
+#include "retarget2d/matching/body_plan.h"
 #include "retarget2d/matching/match_skeletons.h"
 #include "retarget2d/matching/paper_matcher.h"
 #include "retarget2d/skeleton/skeleton_from_mask.h"
@@ -226,4 +227,25 @@ TEST(PaperMatcher, ADrawingMatchedToItselfMatchesEveryNodeToItself) {
     const Skeleton s = skeleton_of(animal);
     EXPECT_GE(to_itself(match_skeletons_paper(s, s), s), 0.9) << animal;
   }
+}
+
+// A deer drawn with its hind legs glued from the hip down to the knees (seed 15): its hip is a bend of
+// the skeleton, not a junction, and the trunk must still run from there to the shoulder. Before such
+// bends could end a trunk, the plan stood the deer on its antlers.
+TEST(BodyPlan, AHipWhoseLegsRunGluedIsABendThatEndsTheTrunk) {
+  const DrawnCharacter c = draw_character(animal_anatomy("deer", 15), 800);
+  cv::Mat mask;
+  cv::extractChannel(c.image, mask, 3);
+  const Skeleton s = skeleton_from_mask(mask > 127);
+  const BodyPlan plan = body_plan(s);
+  auto near = [&](int n, const Eigen::Vector2d& p) {
+    return n >= 0 && (Eigen::Vector2d(s.nodes[static_cast<size_t>(n)].x, s.nodes[static_cast<size_t>(n)].y) - p).norm() <
+                         0.08 * std::max(c.image.cols, c.image.rows);
+  };
+  EXPECT_GT(plan.down.y(), 0) << "upside down";
+  EXPECT_TRUE(near(plan.head_tip, c.head_tip));
+  for (const auto& hoof : c.hind_hooves)
+    EXPECT_TRUE(std::any_of(plan.hind_feet.begin(), plan.hind_feet.end(), [&](int f) { return near(f, hoof); }));
+  for (const auto& hoof : c.front_hooves)
+    EXPECT_TRUE(std::any_of(plan.front_feet.begin(), plan.front_feet.end(), [&](int f) { return near(f, hoof); }));
 }

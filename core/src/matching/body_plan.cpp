@@ -72,10 +72,20 @@ BodyPlan body_plan(const Skeleton& s) {
     return out;
   };
 
-  // Candidate trunks: the paths between two junctions (without two junctions, between any two nodes).
+  // Candidate trunks: the paths between two junctions or connection nodes where the skeleton bends by more
+  // than 45 degrees (a hip whose two legs run glued down to the knee, where they part, is such a bend, not
+  // a junction); without two junctions, between any two nodes.
   std::vector<int> junctions;
   for (int n = 0; n < N; ++n)
     if (g.next[static_cast<size_t>(n)].size() >= 3) junctions.push_back(n);
+  if (junctions.size() >= 2)
+    for (int n = 0; n < N; ++n) {
+      const auto& two = g.next[static_cast<size_t>(n)];
+      if (two.size() != 2) continue;
+      const Eigen::Vector2d x = at(s, two[0].to) - at(s, n), y = at(s, two[1].to) - at(s, n);
+      if (x.norm() > 0 && y.norm() > 0 && x.dot(y) / (x.norm() * y.norm()) > std::cos(M_PI - M_PI / 4))
+        junctions.push_back(n);
+    }
   if (junctions.size() < 2) {
     junctions.clear();
     for (int n = 0; n < N; ++n) junctions.push_back(n);

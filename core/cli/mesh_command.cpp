@@ -32,6 +32,10 @@ int mesh_command(const MeshArgs& args) {
 
   if (args.json) {
     const MeshQuality q = mesh_quality(result.mesh, args.min_angle);
+    const auto source = result.foreground.source;
+    const char* foreground = source == ForegroundMask::Source::Alpha    ? "alpha"
+                             : source == ForegroundMask::Source::Colour ? "colour"
+                                                                        : "strokes";
     const nlohmann::json summary = {
         {"image", args.image},
         {"output", args.output},
@@ -46,9 +50,7 @@ int mesh_command(const MeshArgs& args) {
         {"holes", q.holes},
         {"manifold", q.manifold},
         {"coverage", q.area / result.foreground.area},
-        {"foreground", result.foreground.source == ForegroundMask::Source::Alpha    ? "alpha"
-                        : result.foreground.source == ForegroundMask::Source::Colour ? "colour"
-                                                                                     : "strokes"},
+        {"foreground", foreground},
         {"foreground_area", result.foreground.area},
         {"holes_filled", result.foreground.holes_filled},
         {"touches_border", result.foreground.touches_border},
@@ -56,7 +58,8 @@ int mesh_command(const MeshArgs& args) {
         {"tolerance", result.tolerance},
         {"max_edge", result.max_edge},
         {"triangulations", result.triangulations},
-        {"seconds", seconds}};
+        {"seconds", seconds},
+    };
     std::cout << summary.dump() << "\n";
   }
   return 0;

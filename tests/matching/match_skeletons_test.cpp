@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
-#include <iostream>
 #include <algorithm>
+#include <iostream>
 #include <map>
 
 using namespace retarget2d;
@@ -239,8 +239,9 @@ TEST(BodyPlan, AHipWhoseLegsRunGluedIsABendThatEndsTheTrunk) {
   const Skeleton s = skeleton_from_mask(mask > 127);
   const BodyPlan plan = body_plan(s);
   auto near = [&](int n, const Eigen::Vector2d& p) {
-    return n >= 0 && (Eigen::Vector2d(s.nodes[static_cast<size_t>(n)].x, s.nodes[static_cast<size_t>(n)].y) - p).norm() <
-                         0.08 * std::max(c.image.cols, c.image.rows);
+    return n >= 0 &&
+           (Eigen::Vector2d(s.nodes[static_cast<size_t>(n)].x, s.nodes[static_cast<size_t>(n)].y) - p).norm() <
+               0.08 * std::max(c.image.cols, c.image.rows);
   };
   EXPECT_GT(plan.down.y(), 0) << "upside down";
   EXPECT_TRUE(near(plan.head_tip, c.head_tip));

@@ -83,8 +83,8 @@ cv::Mat enclosed(const cv::Mat& mask) {
 
 // A character drawn in strokes on paper (a child's drawing, a sketch): the region its strokes enclose.
 // Strokes fade where the pen went light, so ink counts from half the threshold that found the darkest of
-// them; the strokes grow by a hundredth of the image, bridging gaps where one stops short of the next,
-// the inside is filled, and the region shrinks back by as much (a closing of the filled region: closing
+// them; the strokes grow by half a percent of the image, bridging gaps where one stops short of the
+// next, the inside is filled, and the region shrinks back by as much (a closing of the filled region: closing
 // the thin strokes alone leaves their gaps open).
 cv::Mat stroke_region(const cv::Mat& d, double otsu) {
   cv::Mat ink;

@@ -307,8 +307,10 @@ void merge_tip_clusters(Graph& g, const cv::Mat& mask, double fork) {
       for (const int i : ends) {
         mid += tip(i) / static_cast<double>(ends.size());
         const double reach = (tip(i) - j).norm() - r;
-        if (reach > first) second = first, first = reach, toe = i;
-        else second = std::max(second, reach);
+        if (reach > first)
+          second = first, first = reach, toe = i;
+        else
+          second = std::max(second, reach);
         g.bones[i].alive = false;
         g.nodes[g.bones[i].a == static_cast<int>(n) ? g.bones[i].b : g.bones[i].a].alive = false;
       }

@@ -145,14 +145,16 @@ ForegroundMask foreground_mask(const Image& image, const MaskOptions& options) {
   cv::Mat raw = image.has_alpha ? alpha_mask(image.bgra) : cv::Mat();
   const bool use_alpha = !raw.empty();
   out.source = use_alpha ? ForegroundMask::Source::Alpha : ForegroundMask::Source::Colour;
+  cv::Mat mark; // the largest component of raw, once found
   if (!use_alpha) {
     const cv::Mat d = colour_difference(image.bgra);
     double otsu = 0;
     raw = colour_mask(d, otsu);
+    mark = largest_component(raw);
     // Strokes, not a filled shape: what the strokes enclose is more than twice the largest mark itself.
     const cv::Mat region = largest_component(stroke_region(d, otsu));
-    if (cv::countNonZero(region) > kStrokeEnclosure * cv::countNonZero(largest_component(raw)))
-      raw = region, out.source = ForegroundMask::Source::Strokes;
+    if (cv::countNonZero(region) > kStrokeEnclosure * cv::countNonZero(mark))
+      raw = mark = region, out.source = ForegroundMask::Source::Strokes;
   }
 
   const double raw_count = cv::countNonZero(raw);
@@ -162,7 +164,7 @@ ForegroundMask foreground_mask(const Image& image, const MaskOptions& options) {
   if (raw_count > kMaxForegroundFraction * static_cast<double>(raw.total()))
     throw InputError("the foreground covers the whole image: nothing to outline");
 
-  out.mask = largest_component(raw);
+  out.mask = mark.empty() ? largest_component(raw) : mark;
   const double area = cv::countNonZero(out.mask);
   fill_small_holes(out.mask, options.fill_hole_fraction * area, out.holes_filled, out.holes_kept);
   out.area = cv::countNonZero(out.mask);

@@ -38,9 +38,10 @@ Retargeter retargeter(const Pair& p, const RetargetOptions& options = {}) {
 } // namespace
 
 // The method's own check: the reference's motion onto its own drawing (meshed anew from the picture)
-// follows the reference frames. Measured (transfer_table): 1.4 to 3.4 % of the height on the project's
-// motions; the goal is 1 %, not met: the error sits in the legs, where the drawing's single-layer
-// mesh carries what the reference's cut-free legs do not.
+// follows the reference frames. Measured (transfer_table): 0.84 to 1.74 % of the height on the project's
+// motions (horse and cat 0.84 to 1.19 %); the goal is 1 %, met by the walks of the horse, the camel
+// and the cat: the rest sits in the legs, where the drawing's single-layer mesh carries what the
+// reference's cut-free legs do not, and at the knees the two skeletons place a few percent apart.
 TEST(Retargeter, SelfTransferFollowsTheReferenceFrames) {
   for (const char* animal : {"horse", "cat"})
     for (const char* gait : {"walk", "gallop"}) {
@@ -51,7 +52,7 @@ TEST(Retargeter, SelfTransferFollowsTheReferenceFrames) {
       std::printf("  %s %s onto itself: error %.2f %% of the height, IoU %.3f (standing still %.3f), %d flipped\n",
                   animal, gait, 100 * s.error, s.iou, s.static_iou, s.flipped);
       EXPECT_EQ(s.flipped, 0);
-      EXPECT_LT(s.error, 0.035) << animal << " " << gait;
+      EXPECT_LT(s.error, 0.015) << animal << " " << gait;
       EXPECT_GT(s.iou, s.static_iou + 0.1) << animal << " " << gait;
       EXPECT_GT(s.feet_phase, 0.9);
     }
@@ -148,11 +149,11 @@ TEST(Retargeter, NewWeightsAndBetaAgreeWithAFreshRetargeter) {
   EXPECT_THROW(rt.frame(rt.frames()), std::out_of_range);
 }
 
-// Foot placement: onto its own drawing, each target foot lands closer to where the reference's foot is than
-// the rotation copy puts it (which turns the matched chords and lets the errors add up the leg). Measured
-// 2.9 against 3.2 % of the height; the rest is where the two skeletons put a foot's end node, which no
-// placement moves.
-TEST(Retargeter, FootPlacementPutsTheFeetWhereTheReferencesAre) {
+// Onto its own drawing, each target foot lands near where the reference's foot is, with the rotation copy
+// (its nodes held where the chained skeleton puts them) and with foot placement. Measured 1.4 and 1.8 % of
+// the height (before the nodes were held: 3.2 and 2.9 %, when foot placement was the closer); the rest is
+// where the two skeletons put a foot's end node, which neither moves.
+TEST(Retargeter, BothTransfersPutTheFeetWhereTheReferencesAre) {
   const Pair p = pair("horse", "horse", "walk");
   Retargeter rt = retargeter(p);
   const Skeleton& R = rt.joints().corrected.skeleton;
@@ -188,7 +189,8 @@ TEST(Retargeter, FootPlacementPutsTheFeetWhereTheReferencesAre) {
   const double placed = foot_error();
   std::printf("  horse walk onto itself, feet from the reference's: rotations %.2f %%, feet %.2f %% of the height\n",
               100 * rotations, 100 * placed);
-  EXPECT_LT(placed, 0.95 * rotations);
+  EXPECT_LT(rotations, 0.02);
+  EXPECT_LT(placed, 0.025);
 }
 
 // The measured alternative: triangles following the bones the reference's near-rigid parts give them. It

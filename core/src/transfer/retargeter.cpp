@@ -36,6 +36,25 @@ Eigen::Matrix2d rotation(double theta) {
   return R;
 }
 
+// The ids of the transfer skeleton's nodes on slit stems (split_stems): each stem's nodes below its top in
+// the matched skeleton, and their copies (ids past the matched skeleton's).
+std::set<int> stem_nodes(const Skeleton& matched, const Skeleton& transfer, const std::vector<LegStem>& stems) {
+  std::set<int> out;
+  int first_copy = 0;
+  for (const auto& n : matched.nodes) first_copy = std::max(first_copy, n.id + 1);
+  for (const auto& n : transfer.nodes)
+    if (n.id >= first_copy) out.insert(n.id);
+  const SkeletonGraph g(matched);
+  for (const LegStem& stem : stems) {
+    if (!g.index.count(stem.top) || !g.index.count(stem.part)) continue;
+    std::vector<bool> goal(matched.nodes.size(), false);
+    goal[static_cast<size_t>(g.index.at(stem.top))] = true;
+    for (const int i : g.path_to(g.index.at(stem.part), goal))
+      if (matched.nodes[static_cast<size_t>(i)].id != stem.top) out.insert(matched.nodes[static_cast<size_t>(i)].id);
+  }
+  return out;
+}
+
 Eigen::MatrixX2d node_positions(const Skeleton& s) {
   Eigen::MatrixX2d P(static_cast<Eigen::Index>(s.nodes.size()), 2);
   for (size_t i = 0; i < s.nodes.size(); ++i) P.row(static_cast<Eigen::Index>(i)) << s.nodes[i].x, s.nodes[i].y;
@@ -179,6 +198,8 @@ void Retargeter::factorise() {
   // Only a new constraint set needs a new factor.
   std::vector<int> c(root_vertices_.data(), root_vertices_.data() + root_vertices_.size());
   std::vector<double> w(c.size(), options_.weight);
+  if (options_.node_weight > 0)
+    for (const NodePin& pin : node_pins_) c.push_back(pin.vertex), w.push_back(options_.node_weight);
   if (options_.transfer == Transfer::Feet)
     for (const Leg& leg : legs_)
       for (const int v : leg.vertices) c.push_back(v), w.push_back(options_.foot_weight);
@@ -202,7 +223,12 @@ void Retargeter::rematch() {
   const Eigen::Index nt = static_cast<Eigen::Index>(T.nodes.size());
   std::vector<int> ref_of(static_cast<size_t>(nt), -1); // target node index -> matched reference node index
   for (const auto& p : match_.pairs)
-    if (!p.shared && !parted.count(p.target)) ref_of[static_cast<size_t>(gt.index.at(p.target))] = gr.index.at(p.reference);
+    if (!p.shared && !parted.count(p.target))
+      ref_of[static_cast<size_t>(gt.index.at(p.target))] = gr.index.at(p.reference);
+  std::vector<int> target_of(R.nodes.size(), -1); // reference node index -> target node index, shared too
+  for (const auto& p : match_.pairs)
+    if (!parted.count(p.target)) target_of[static_cast<size_t>(gr.index.at(p.reference))] = gt.index.at(p.target);
+  const auto matched_to = [&](int r) { return target_of[static_cast<size_t>(r)]; };
   const Eigen::MatrixX2d &RB = RB_, &TB = TB_;
 
   // Orientation: the orthogonal part of the least-squares linear map between matched nodes.
@@ -309,8 +335,23 @@ void Retargeter::rematch() {
       after += length_of(only_child[static_cast<size_t>(d)]);
       d = oriented_(only_child[static_cast<size_t>(d)], 1);
     }
-    const int ra = ref_of[static_cast<size_t>(a)], rd = ref_of[static_cast<size_t>(d)];
+    int ra = ref_of[static_cast<size_t>(a)], rd = ref_of[static_cast<size_t>(d)];
     if (ra < 0 || rd < 0 || ra == rd) continue;
+    {
+      // At a target junction several reference nodes may be matched to one (a shoulder the motion finds
+      // per leg beside the junction both legs leave): the chord starts (or ends) at the one of them on the
+      // reference path between its ends that is nearest the other end, so it never runs up one leg and
+      // down another.
+      std::vector<bool> goal(R.nodes.size(), false);
+      goal[static_cast<size_t>(rd)] = true;
+      const std::vector<int> path = gr.path_to(ra, goal); // ra ... rd
+      if (degree[static_cast<size_t>(a)] >= 3)
+        for (const int r : path)
+          if (r != rd && matched_to(r) == a) ra = r;
+      if (degree[static_cast<size_t>(d)] >= 3)
+        for (auto it = path.rbegin(); it != path.rend(); ++it)
+          if (*it != ra && matched_to(*it) == d) rd = *it;
+    }
     const auto [it, fresh] = chord_id.emplace(std::make_pair(ra, rd), static_cast<int>(chord_list.size()));
     if (fresh) chord_list.emplace_back(ra, rd);
     bone_chord_[static_cast<size_t>(b)] = it->second;
@@ -465,6 +506,26 @@ void Retargeter::rematch() {
     if (d <= r0 || pinned.size() < 3) pinned.push_back(v);
   std::sort(pinned.begin(), pinned.end());
   root_vertices_ = Eigen::Map<const Eigen::VectorXi>(pinned.data(), static_cast<Eigen::Index>(pinned.size()));
+
+  // The nodes' vertices: at each node but the root and the slit stems', the nearest vertex of a triangle
+  // following one of the node's bones. A stem's nodes are left free: its two copies sit either side of the
+  // slit, and holding both tore the triangles above its top (the real camel: 14 turned over in 24 frames).
+  node_pins_.clear();
+  const std::set<int> stem = stem_nodes(target_skeleton_, T, stems_);
+  for (Eigen::Index n = 0; n < nt; ++n) {
+    if (n == root_node_ || stem.count(T.nodes[static_cast<size_t>(n)].id)) continue;
+    NodePin pin{-1, static_cast<int>(n), -1};
+    double best = std::numeric_limits<double>::infinity();
+    for (Eigen::Index f = 0; f < F_.rows(); ++f) {
+      const int b = face_bone_(f);
+      if (oriented_(b, 0) != n && oriented_(b, 1) != n) continue;
+      for (int k = 0; k < 3; ++k) {
+        const double d = (V0_.row(F_(f, k)) - TB.row(n)).norm();
+        if (d < best) best = d, pin = {F_(f, k), static_cast<int>(n), b};
+      }
+    }
+    if (pin.vertex >= 0) node_pins_.push_back(pin);
+  }
 }
 
 void Retargeter::smooth_face_bones() {
@@ -616,14 +677,20 @@ RetargetFrame Retargeter::frame(int t) const {
   const Eigen::Matrix2d Rr = rotation(root_theta);
   for (Eigen::Index k = 0; k < root_vertices_.size(); ++k)
     P.row(k) = (root + Rr * (V0_.row(root_vertices_(k)).transpose() - root_target_)).transpose();
+  // Each node's vertex where the chained skeleton puts its node, offset as its bone turns it.
+  Eigen::Index row = root_vertices_.size();
+  if (options_.node_weight > 0)
+    for (const NodePin& pin : node_pins_)
+      P.row(row++) =
+          out.nodes.row(pin.node) +
+          (M[static_cast<size_t>(pin.bone)] * (V0_.row(pin.vertex) - TB.row(pin.node)).transpose()).transpose();
   if (options_.transfer == Transfer::Feet) {
     // Each foot's vertices follow its placed node, turned as the leg's last bone.
-    Eigen::Index k = root_vertices_.size();
     for (const Leg& leg : legs_)
       for (const int v : leg.vertices)
-        P.row(k++) = out.nodes.row(leg.foot) + (rotation(theta[static_cast<size_t>(leg.bones.back())]) *
-                                                (V0_.row(v) - TB.row(leg.foot)).transpose())
-                                                   .transpose();
+        P.row(row++) = out.nodes.row(leg.foot) + (rotation(theta[static_cast<size_t>(leg.bones.back())]) *
+                                                  (V0_.row(v) - TB.row(leg.foot)).transpose())
+                                                     .transpose();
   }
 
   const auto start = std::chrono::steady_clock::now();

@@ -59,6 +59,13 @@ struct RetargetOptions {
   // Then, where triangles are still turned over (crushed past flat at a notch a joint bends into), their
   // vertices are moved locally until none is (untangle), in at most this many sweeps (0: never).
   int untangle = 16;
+  // Weight of soft constraints holding a vertex at each skeleton node (but the root and slit stems) where
+  // the skeleton chained from the root puts it (same units as `weight`). The gradients alone leave each
+  // limb's position to their integral from the root, and blended joints lose some of each turn on the way:
+  // in self-transfer the feet landed 2 to 3 % of the height off while the chained nodes were within 0.4 to
+  // 1.5 %. Measured (transfer_table): vertex error 0.3 to 1.6 % lower on every pair; 1e-4 and up turned
+  // triangles over where the near and far front legs part (0 to 1e-5: none on any pair); 0 turns it off.
+  double node_weight = 1e-5;
 };
 
 // One retargeted frame.
@@ -85,7 +92,10 @@ struct RetargetFrame {
 // give it: its position relative to its nearest bone, carried onto the reference through the matched
 // skeleton, lands in a reference part, and that part's bone is the chord whose turns agree with the part's
 // own rigid motion. The root (the middle of the target's trunk) moves as a rigid fit of the reference's
-// torso (its vertices along the trunk line).
+// torso (its vertices along the trunk line); the skeleton is chained from it bone by bone, and a vertex at
+// each node is held, softly, where the chain puts the node. At a target junction matched by several
+// reference nodes (a shoulder the motion finds per leg beside the junction both legs leave), a chord starts
+// at the one on its own path, so it never runs up one leg and down the other.
 class Retargeter {
 public:
   // The reference's joints are found from `reference` (motion_joints) unless given. `stems`: legs the
@@ -98,8 +108,8 @@ public:
   RetargetFrame frame(int t) const;
 
   // New matching weights: re-matches and re-assigns triangles; the factor is kept (it depends on the mesh
-  // and the constrained vertices only: the root's and, with foot placement, the feet's, which stay unless
-  // the match moves them).
+  // and the constrained vertices only: the root's, the nodes' and, with foot placement, the feet's, which
+  // stay unless the match moves them).
   void set_weights(double eta, double gamma);
   // A new cross-bone scale: only the per-frame right-hand side changes.
   void set_beta(const Beta& beta) { options_.beta = beta; }
@@ -160,7 +170,12 @@ private:
   std::vector<int> draw_order_;
   int root_node_ = 0;
   Eigen::Vector2d root_target_ = Eigen::Vector2d::Zero(), root_reference_ = Eigen::Vector2d::Zero();
-  Eigen::VectorXi root_vertices_, constrained_; // constrained_: the root's, then (feet) every leg's
+  // constrained_: the root's vertices, the nodes' (node_weight), then with foot placement every leg's foot's.
+  Eigen::VectorXi root_vertices_, constrained_;
+  struct NodePin {
+    int vertex = 0, node = 0, bone = 0; // held vertex, transfer node index, the node's bone its triangle follows
+  };
+  std::vector<NodePin> node_pins_;
   DeformationSolver solver_;
   Eigen::MatrixX4d inverses_;               // target base edge-matrix inverses, for the energy and flips
   Eigen::VectorXd area_;                    // #F target face areas

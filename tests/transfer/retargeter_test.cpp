@@ -131,8 +131,8 @@ TEST(Retargeter, LegTopsInsideTheBodySwingWithTheirLegs) {
   EXPECT_LT(ours, 0.9 * trunk);
 }
 
-// The viewer's sliders: new weights re-match without a new factor, a new beta is only a new right-hand
-// side, and either gives what a retargeter built with them from the start gives.
+// The viewer's sliders: new weights re-match (a new factor only where the held vertices change), a new beta is only a
+// new right-hand side, and either gives what a retargeter built with them from the start gives.
 TEST(Retargeter, NewWeightsAndBetaAgreeWithAFreshRetargeter) {
   const Pair p = pair("panther", "wolf", "walk");
   Retargeter rt = retargeter(p);

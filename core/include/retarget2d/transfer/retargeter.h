@@ -186,7 +186,8 @@ private:
   Eigen::SparseMatrix<double, Eigen::RowMajor> average_; // #F by #F: a face's area-weighted neighbourhood mean
   TriangleBones near_;                                   // nearest transfer bone inside the shape, per face
   std::unique_ptr<FaceLocator> ref_faces_;               // the reference's base mesh, for point lookups
-  Eigen::MatrixX2d RB_, TB_;                           // base node positions: reference (corrected), transfer skeleton
+  // Base node positions: the reference's (corrected) and the transfer skeleton's, its pivots moved.
+  Eigen::MatrixX2d RB_, TB_;
   Eigen::MatrixX2d RV_;                                // the reference's base mesh: #V by 2 positions,
   Eigen::MatrixX3i RF_;                                //   #F by 3 faces
   std::vector<std::vector<BoneChange>> chord_changes_; // per frame, per chord

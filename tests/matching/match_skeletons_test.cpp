@@ -152,6 +152,22 @@ TEST(MatchSkeletons, AReferenceNodeTheTargetLacksGoesWithItsLimb) {
   EXPECT_GE(shared, 1);
 }
 
+// The cat drawn with seed 12 shows one front leg (the other is behind it): the panther's second front foot
+// goes with that one, as a shared pair, rather than unmatched. Randomised pairs: 113 -> 119 of 134.
+TEST(MatchSkeletons, AReferenceFootTheTargetDrawsBehindAnotherGoesWithIt) {
+  const Skeleton a = skeleton_of("panther", 2), b = skeleton_of("cat", 12);
+  const SkeletonMatch m = match_skeletons(a, b);
+  ASSERT_EQ(m.reference_plan.front_feet.size(), 2u);
+  ASSERT_EQ(m.target_plan.front_feet.size(), 1u);
+  const int foot = b.nodes[static_cast<size_t>(m.target_plan.front_feet[0])].id;
+  int onto = 0, shared = 0;
+  for (const int f : m.reference_plan.front_feet)
+    for (const auto& p : m.pairs)
+      if (p.reference == a.nodes[static_cast<size_t>(f)].id) onto += p.target == foot, shared += p.shared;
+  EXPECT_EQ(onto, 2);
+  EXPECT_EQ(shared, 1);
+}
+
 TEST(MatchSkeletons, SkeletonsWithoutJunctionsStillGetABestEffortMatch) {
   Skeleton stick;
   stick.nodes = {{0, 0, 0, 'E', 2}, {1, 50, 0, 'C', 2}, {2, 100, 0, 'E', 2}};

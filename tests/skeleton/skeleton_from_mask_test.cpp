@@ -94,6 +94,22 @@ TEST(SkeletonFromMask, EndNodesMeetTheCastsGroundTruthEnds) {
   EXPECT_GE(seeds.precision(), 0.74);
 }
 
+// A cat galloping with a hind paw against a forepaw (seed 11): the two legs close a hole, and the skeleton
+// looped round it through the contact, losing the hind paw's end. The hole is cut open where the paws
+// meet: every foot ends in an E node, and the skeleton is a tree.
+TEST(SkeletonFromMask, LimbsThatTouchKeepTheirOwnEnds) {
+  const DrawnCharacter c = draw_character(animal_anatomy("cat", 11), 800);
+  const Skeleton s = skeleton_from_mask(alpha_mask(c.image));
+  std::vector<Eigen::Vector2d> feet = c.front_hooves;
+  feet.insert(feet.end(), c.hind_hooves.begin(), c.hind_hooves.end());
+  const double height = cv::boundingRect(alpha_mask(c.image)).height;
+  const EndScore e = score_ends(s, feet, 0.05 * height);
+  std::cout << "cat seed 11: feet ending in an E node " << e.found << "/" << e.ends << ", " << s.nodes.size()
+            << " nodes, " << s.bones.size() << " bones\n";
+  EXPECT_EQ(e.found, e.ends);
+  EXPECT_EQ(s.bones.size() + 1, s.nodes.size()) << "the skeleton loops";
+}
+
 TEST(SkeletonFromMask, LegsComeOutAsBranchesWithAConnectionNodeAtTheKnee) {
   int legs = 0, with_knee = 0, cast_legs = 0, cast_knees = 0;
   for (const std::string& animal : animal_names())

@@ -157,6 +157,21 @@ SkeletonMatch match_skeletons(const Skeleton& reference, const Skeleton& target,
         partner[r] = partner[static_cast<size_t>(m)], shared[r] = true;
     }
   }
+  // A reference foot left over where the target shows fewer feet at that end (two legs drawn one over the
+  // other) goes with the target's foot nearest it along the trunk: the hidden leg is behind it.
+  for (const auto& [x, y] :
+       {std::make_pair(&P.front_feet, &Q.front_feet), std::make_pair(&P.hind_feet, &Q.hind_feet)}) {
+    if (x->size() <= y->size()) continue;
+    for (const int f : *x) {
+      if (partner[static_cast<size_t>(f)] >= 0) continue;
+      int best = -1;
+      for (const int g : *y)
+        if (taken[static_cast<size_t>(g)] &&
+            (best < 0 || std::abs(Q.frame(g, 0) - P.frame(f, 0)) < std::abs(Q.frame(best, 0) - P.frame(f, 0))))
+          best = g;
+      if (best >= 0) partner[static_cast<size_t>(f)] = best, shared[static_cast<size_t>(f)] = true;
+    }
+  }
 
   // Scores and confidence of every pair.
   const double plans = 0.5 + 0.5 * std::min(P.confidence, Q.confidence);

@@ -583,6 +583,60 @@ void split_at_kinks(Graph& g, double kink, double limb, double circle) {
 
 } // namespace
 
+// Holes closed by limbs that touch (a hind paw against a forepaw, two feet side by side, legs that cross):
+// the skeleton would loop round them and lose the feet. Each hole over a 400th of the area is cut open to
+// the outline by the shortest bridge (under 8 % of `size`) that starts in the hole's far end from the
+// shape's centroid,
+// where the limbs' ends meet (not where the legs leave the belly), and whose two ends are notches: the
+// background there a wedge narrower than 120 degrees, as between two paws that touch (the straight side of
+// a leg has 180; each arm 1.5 % of `size` or the bridge's length). Returns the number of cuts.
+int cut_touching_limbs(cv::Mat& mask, double size) {
+  std::vector<std::vector<cv::Point>> contours;
+  std::vector<cv::Vec4i> hierarchy;
+  cv::findContours(mask.clone(), contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+  if (contours.empty()) return 0;
+  size_t outer = 0;
+  for (size_t k = 0; k < contours.size(); ++k)
+    if (hierarchy[k][3] < 0 && cv::contourArea(contours[k]) > cv::contourArea(contours[outer])) outer = k;
+  const double area = cv::contourArea(contours[outer]);
+  const cv::Moments moments = cv::moments(mask, true);
+  const Eigen::Vector2d centre(moments.m10 / moments.m00, moments.m01 / moments.m00);
+  const auto wedge = [&](const std::vector<cv::Point>& c, size_t i, int w) {
+    const int n = static_cast<int>(c.size());
+    const cv::Point p = c[i], a = c[static_cast<size_t>(((static_cast<int>(i) - w) % n + n) % n)],
+                    b = c[(i + static_cast<size_t>(w)) % c.size()];
+    const Eigen::Vector2d u(a.x - p.x, a.y - p.y), v(b.x - p.x, b.y - p.y);
+    if (u.norm() < 1e-9 || v.norm() < 1e-9) return 180.0;
+    const double angle = std::acos(std::clamp(u.dot(v) / (u.norm() * v.norm()), -1.0, 1.0)) * 180 / M_PI;
+    // The background lies between the two arms when the chord joining them crosses it.
+    const cv::Point m((a.x + b.x) / 2, (a.y + b.y) / 2);
+    const bool out = m.x < 0 || m.y < 0 || m.x >= mask.cols || m.y >= mask.rows || mask.at<uchar>(m) == 0;
+    return out ? angle : 360 - angle;
+  };
+  const auto point = [](const cv::Point& q) { return Eigen::Vector2d(q.x, q.y); };
+  int cuts = 0;
+  for (size_t k = 0; k < contours.size(); ++k) {
+    if (hierarchy[k][3] != static_cast<int>(outer) || cv::contourArea(contours[k]) < area / 400) continue;
+    const auto &H = contours[k], &O = contours[outer];
+    double far = 0;
+    for (const auto& q : H) far = std::max(far, (point(q) - centre).norm());
+    double best = 0.08 * size;
+    cv::Point from, to;
+    for (size_t i = 0; i < H.size(); i += 2) {
+      if ((point(H[i]) - centre).norm() < 0.85 * far) continue;
+      size_t j = 0;
+      double d = INFINITY;
+      for (size_t m = 0; m < O.size(); ++m)
+        if ((point(O[m]) - point(H[i])).norm() < d) d = (point(O[m]) - point(H[i])).norm(), j = m;
+      if (d >= best) continue;
+      const int w = std::max(3, static_cast<int>(std::lround(std::max(d, 0.015 * size))));
+      if (wedge(H, i, w) < 120 && wedge(O, j, w) < 120) best = d, from = H[i], to = O[j];
+    }
+    if (best < 0.08 * size) cv::line(mask, from, to, cv::Scalar(0), 2), ++cuts;
+  }
+  return cuts;
+}
+
 Skeleton skeleton_from_mask(const cv::Mat& input, const SkeletonOptions& o) {
   CV_Assert(input.type() == CV_8U);
   const cv::Rect box = cv::boundingRect(input);
@@ -600,6 +654,7 @@ Skeleton skeleton_from_mask(const cv::Mat& input, const SkeletonOptions& o) {
   // Working pixel w maps back to input pixel (w - margin) / scale - 1 + box corner.
   const Eigen::Vector2d shift(box.x - 1 - margin / scale, box.y - 1 - margin / scale);
   const double size = o.resolution;
+  cut_touching_limbs(mask, size);
   const Outline outline = outline_from_mask(mask, 0.3);
   const double h = o.spacing * size;
 

@@ -41,7 +41,8 @@ struct SkeletonMatch {
 // matched limb and along the trunk by normalised length, and what is left (ears, horns) by position in the
 // body frame within its role. Extra target branches may stay unmatched; they never take a foot, the head or
 // the tail. A reference node left over on a matched limb shares the partner of the nearest matched node
-// of that limb (flagged shared). Throws InputError when a fixed pair names a node that does not exist.
+// of that limb, and a reference foot left over where the target shows fewer feet at that end (a leg drawn
+// behind another) the target's foot nearest it along the trunk (both flagged shared). Throws InputError when a fixed pair names a node that does not exist.
 SkeletonMatch match_skeletons(const Skeleton& reference, const Skeleton& target, const MatchOptions& options = {});
 
 } // namespace retarget2d

@@ -581,20 +581,17 @@ void split_at_kinks(Graph& g, double kink, double limb, double circle) {
   }
 }
 
-} // namespace
-
 // Holes closed by limbs that touch (a hind paw against a forepaw, two feet side by side, legs that cross):
 // the skeleton would loop round them and lose the feet. Each hole over a 400th of the area is cut open to
 // the outline by the shortest bridge (under 8 % of `size`) that starts in the hole's far end from the
-// shape's centroid,
-// where the limbs' ends meet (not where the legs leave the belly), and whose two ends are notches: the
-// background there a wedge narrower than 120 degrees, as between two paws that touch (the straight side of
-// a leg has 180; each arm 1.5 % of `size` or the bridge's length). Returns the number of cuts.
-int cut_touching_limbs(cv::Mat& mask, double size) {
+// shape's centroid, where the limbs' ends meet (not where the legs leave the belly), and whose two ends
+// are notches: the background there a wedge narrower than 120 degrees, as between two paws that touch (the
+// straight side of a leg has 180; each arm 1.5 % of `size` or the bridge's length).
+void cut_touching_limbs(cv::Mat& mask, double size) {
   std::vector<std::vector<cv::Point>> contours;
   std::vector<cv::Vec4i> hierarchy;
   cv::findContours(mask.clone(), contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
-  if (contours.empty()) return 0;
+  if (contours.empty()) return;
   size_t outer = 0;
   for (size_t k = 0; k < contours.size(); ++k)
     if (hierarchy[k][3] < 0 && cv::contourArea(contours[k]) > cv::contourArea(contours[outer])) outer = k;
@@ -614,7 +611,6 @@ int cut_touching_limbs(cv::Mat& mask, double size) {
     return out ? angle : 360 - angle;
   };
   const auto point = [](const cv::Point& q) { return Eigen::Vector2d(q.x, q.y); };
-  int cuts = 0;
   for (size_t k = 0; k < contours.size(); ++k) {
     if (hierarchy[k][3] != static_cast<int>(outer) || cv::contourArea(contours[k]) < area / 400) continue;
     const auto &H = contours[k], &O = contours[outer];
@@ -632,10 +628,11 @@ int cut_touching_limbs(cv::Mat& mask, double size) {
       const int w = std::max(3, static_cast<int>(std::lround(std::max(d, 0.015 * size))));
       if (wedge(H, i, w) < 120 && wedge(O, j, w) < 120) best = d, from = H[i], to = O[j];
     }
-    if (best < 0.08 * size) cv::line(mask, from, to, cv::Scalar(0), 2), ++cuts;
+    if (best < 0.08 * size) cv::line(mask, from, to, cv::Scalar(0), 2);
   }
-  return cuts;
 }
+
+} // namespace
 
 Skeleton skeleton_from_mask(const cv::Mat& input, const SkeletonOptions& o) {
   CV_Assert(input.type() == CV_8U);

@@ -48,8 +48,9 @@ struct SkeletonOptions {
   double resolution = 768;
 };
 
-// The pruned skeleton of a silhouette (method 1.3): the outline's Voronoi medial axis pruned by discrete
-// curve evolution (Bai, Latecki and Liu 2007), cleaned of bumps and duplicate junctions, end branches
+// The pruned skeleton of a silhouette (method 1.3): holes that touching limbs close cut open where their
+// ends meet, the outline's Voronoi medial axis pruned by discrete curve evolution (Bai, Latecki and Liu
+// 2007), cleaned of bumps and duplicate junctions, end branches
 // run out to the outline, connection nodes where a branch bends, nodes labelled by the circle test.
 // Node radius and bone radius carry the local half-thickness.
 //   mask  CV_8U, nonzero on the character (one component, as foreground_mask makes)

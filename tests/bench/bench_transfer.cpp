@@ -96,18 +96,24 @@ int main() {
   for (const int triangles : {2000, 10000, 100000}) {
     TargetOptions o;
     o.triangles = triangles;
-    auto t0 = Clock::now();
     const TargetCharacter target = target_from_image(camel, "camel", o);
-    const Retargeter rt(gallop, target.mesh.mesh, target.skeleton, {}, &joints, target.stems);
-    const double prepare = seconds(t0);
-    t0 = Clock::now();
-    int flipped = 0, untangled = 0;
-    for (int t = 0; t < rt.frames(); ++t) {
-      const RetargetFrame f = rt.frame(t);
-      flipped += f.flipped, untangled += f.untangled;
+    // As shipped, and with the nodes left free (node_weight 0), for what holding them costs.
+    for (const double node_weight : {RetargetOptions{}.node_weight, 0.0}) {
+      RetargetOptions ro;
+      ro.node_weight = node_weight;
+      auto t0 = Clock::now();
+      const Retargeter rt(gallop, target.mesh.mesh, target.skeleton, ro, &joints, target.stems);
+      const double prepare = seconds(t0);
+      t0 = Clock::now();
+      int flipped = 0, untangled = 0;
+      for (int t = 0; t < rt.frames(); ++t) {
+        const RetargetFrame f = rt.frame(t);
+        flipped += f.flipped, untangled += f.untangled;
+      }
+      const double per = 1000 * seconds(t0) / rt.frames();
+      std::printf("%10ld %12.2f %12.2f   %d flipped (%d turned back by the repairs' untangling)%s\n",
+                  static_cast<long>(target.mesh.mesh.n_faces()), prepare, per, flipped, untangled,
+                  node_weight > 0 ? "" : ", nodes free");
     }
-    const double per = 1000 * seconds(t0) / rt.frames();
-    std::printf("%10ld %12.2f %12.2f   %d flipped (%d turned back by the repairs' untangling)\n",
-                static_cast<long>(target.mesh.mesh.n_faces()), prepare, per, flipped, untangled);
   }
 }

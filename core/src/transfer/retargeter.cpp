@@ -198,7 +198,8 @@ void Retargeter::factorise() {
   std::vector<int> c(root_vertices_.data(), root_vertices_.data() + root_vertices_.size());
   std::vector<double> w(c.size(), options_.weight);
   if (options_.node_weight > 0)
-    for (const NodePin& pin : node_pins_) c.push_back(pin.vertex), w.push_back(options_.node_weight);
+    for (const NodePin& pin : node_pins_)
+      c.push_back(pin.vertex), w.push_back(options_.node_weight / static_cast<double>(F_.rows()));
   if (options_.transfer == Transfer::Feet)
     for (const Leg& leg : legs_)
       for (const int v : leg.vertices) c.push_back(v), w.push_back(options_.foot_weight);

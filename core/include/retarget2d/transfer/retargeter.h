@@ -60,12 +60,15 @@ struct RetargetOptions {
   // vertices are moved locally until none is (untangle), in at most this many sweeps (0: never).
   int untangle = 16;
   // Weight of soft constraints holding a vertex at each skeleton node (but the root and slit stems) where
-  // the skeleton chained from the root puts it (same units as `weight`). The gradients alone leave each
+  // the skeleton chained from the root puts it, in units of the mesh's mean triangle area (so a finer mesh,
+  // whose single vertex carries less of the shape, is not held harder). The gradients alone leave each
   // limb's position to their integral from the root, and blended joints lose some of each turn on the way:
   // in self-transfer the feet landed 2 to 3 % of the height off while the chained nodes were within 0.4 to
-  // 1.5 %. Measured (transfer_table): vertex error 0.3 to 1.6 % lower on every pair; 1e-4 and up turned
-  // triangles over where the near and far front legs part (0 to 1e-5: none on any pair); 0 turns it off.
-  double node_weight = 1e-5;
+  // 1.5 %. Measured (transfer_table): vertex error 0.3 to 1.6 % lower on every pair; 0.2 and up turned
+  // triangles over where the near and far front legs part (up to 0.02: none on any pair at 2k triangles;
+  // at 10k, a weight not scaled by the triangles' area turned 8 over on the panther walk onto the cat,
+  // this none); 0 turns it off.
+  double node_weight = 0.02;
 };
 
 // One retargeted frame.

@@ -38,8 +38,8 @@ Retargeter retargeter(const Pair& p, const RetargetOptions& options = {}) {
 } // namespace
 
 // The method's own check: the reference's motion onto its own drawing (meshed anew from the picture)
-// follows the reference frames. Measured (transfer_table): 0.84 to 1.74 % of the height on the project's
-// motions (horse and cat 0.84 to 1.19 %); the goal is 1 %, met by the walks of the horse, the camel
+// follows the reference frames. Measured (transfer_table): 0.78 to 1.39 % of the height on the project's
+// motions (horse and cat 0.78 to 1.15 %); the goal is 1 %, met by the walks of the horse, the camel
 // and the cat: the rest sits in the legs, where the drawing's single-layer mesh carries what the
 // reference's cut-free legs do not, and at the knees the two skeletons place a few percent apart.
 TEST(Retargeter, SelfTransferFollowsTheReferenceFrames) {
@@ -150,7 +150,7 @@ TEST(Retargeter, NewWeightsAndBetaAgreeWithAFreshRetargeter) {
 }
 
 // Onto its own drawing, each target foot lands near where the reference's foot is, with the rotation copy
-// (its nodes held where the chained skeleton puts them) and with foot placement. Measured 1.4 and 1.8 % of
+// (its nodes held where the chained skeleton puts them) and with foot placement. Measured 1.3 and 1.8 % of
 // the height (before the nodes were held: 3.2 and 2.9 %, when foot placement was the closer); the rest is
 // where the two skeletons put a foot's end node, which neither moves.
 TEST(Retargeter, BothTransfersPutTheFeetWhereTheReferencesAre) {

@@ -529,13 +529,16 @@ void Retargeter::rematch() {
   std::sort(pinned.begin(), pinned.end());
   root_vertices_ = Eigen::Map<const Eigen::VectorXi>(pinned.data(), static_cast<Eigen::Index>(pinned.size()));
 
-  // The nodes' vertices: at each node but the root and the slit stems', the nearest vertex of a triangle
-  // following one of the node's bones. A stem's nodes are left free: its two copies sit either side of the
-  // slit, and holding both tore the triangles above its top (the real camel: 14 turned over in 24 frames).
+  // The nodes' vertices: at each junction and connection node but the root and the slit stems', the nearest
+  // vertex of a triangle following one of the node's bones. A stem's nodes are left free: its two copies sit
+  // either side of the slit, and holding both tore the triangles above its top (the real camel: 14 turned
+  // over in 24 frames). Ends are left free too: their node lies on the outline, where a finer mesh's tip
+  // triangles turned over when held (100k triangles: 2), for 0.04 % of vertex error at most.
   node_pins_.clear();
   const std::set<int> stem = stem_nodes(target_skeleton_, T, stems_);
   for (Eigen::Index n = 0; n < nt; ++n) {
     if (n == root_node_ || stem.count(T.nodes[static_cast<size_t>(n)].id)) continue;
+    if (gt.next[static_cast<size_t>(n)].size() == 1) continue;
     NodePin pin{-1, static_cast<int>(n), -1};
     double best = std::numeric_limits<double>::infinity();
     for (Eigen::Index f = 0; f < F_.rows(); ++f) {

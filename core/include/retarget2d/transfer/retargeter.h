@@ -59,15 +59,15 @@ struct RetargetOptions {
   // Then, where triangles are still turned over (crushed past flat at a notch a joint bends into), their
   // vertices are moved locally until none is (untangle), in at most this many sweeps (0: never).
   int untangle = 16;
-  // Weight of soft constraints holding a vertex at each skeleton node (but the root and slit stems) where
-  // the skeleton chained from the root puts it, in units of the mesh's mean triangle area (so a finer mesh,
-  // whose single vertex carries less of the shape, is not held harder). The gradients alone leave each
-  // limb's position to their integral from the root, and blended joints lose some of each turn on the way:
-  // in self-transfer the feet landed 2 to 3 % of the height off while the chained nodes were within 0.4 to
-  // 1.5 %. Measured (transfer_table): vertex error 0.3 to 1.6 % lower on every pair; 0.2 and up turned
-  // triangles over where the near and far front legs part (up to 0.02: none on any pair at 2k triangles;
-  // at 10k, a weight not scaled by the triangles' area turned 8 over on the panther walk onto the cat,
-  // this none); 0 turns it off.
+  // Weight of soft constraints holding a vertex at each junction and connection node (but the root, the
+  // slit stems' and the ends) where the skeleton chained from the root puts it, in units of the mesh's mean
+  // triangle area (so a finer mesh, whose single vertex carries less of the shape, is not held harder). The
+  // gradients alone leave each limb's position to their integral from the root, and blended joints lose
+  // some of each turn on the way: in self-transfer the feet landed 2 to 3 % of the height off while the
+  // chained nodes were within 0.4 to 1.5 %. Measured (transfer_table): vertex error 0.3 to 1.6 % lower on
+  // every pair; 0.2 and up turned triangles over where the near and far front legs part (up to 0.02: none
+  // on any pair at 2k triangles; at 10k, a weight not scaled by the triangles' area turned 8 over on the
+  // panther walk onto the cat, this none); 0 turns it off.
   double node_weight = 0.02;
 };
 

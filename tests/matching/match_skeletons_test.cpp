@@ -153,7 +153,7 @@ TEST(MatchSkeletons, AReferenceNodeTheTargetLacksGoesWithItsLimb) {
 }
 
 // The cat drawn with seed 12 shows one front leg (the other is behind it): the panther's second front foot
-// goes with that one, as a shared pair, rather than unmatched. Randomised pairs: 113 -> 119 of 134.
+// goes with that one, as a shared pair, rather than unmatched. Randomised pairs: 113 -> 122 of 134.
 TEST(MatchSkeletons, AReferenceFootTheTargetDrawsBehindAnotherGoesWithIt) {
   const Skeleton a = skeleton_of("panther", 2), b = skeleton_of("cat", 12);
   const SkeletonMatch m = match_skeletons(a, b);

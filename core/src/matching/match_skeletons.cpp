@@ -125,6 +125,24 @@ SkeletonMatch match_skeletons(const Skeleton& reference, const Skeleton& target,
   for (const auto& [r, t] : tips) along_chains(A.path_to(r, trunk_a), B.path_to(t, trunk_b), 0.3);
   along_chains(P.trunk, Q.trunk, 0.2);
 
+  // A reference foot left over where the target shows fewer feet at that end (two legs drawn one over the
+  // other) goes with the target's foot nearest it along the trunk, as a shared pair: the hidden leg is behind
+  // it. Before what is left is paired by position, which gave such a foot the other leg's knee.
+  std::vector<bool> shared(na, false);
+  for (const auto& [x, y] :
+       {std::make_pair(&P.front_feet, &Q.front_feet), std::make_pair(&P.hind_feet, &Q.hind_feet)}) {
+    if (x->size() <= y->size()) continue;
+    for (const int f : *x) {
+      if (partner[static_cast<size_t>(f)] >= 0) continue;
+      int best = -1;
+      for (const int g : *y)
+        if (taken[static_cast<size_t>(g)] &&
+            (best < 0 || std::abs(Q.frame(g, 0) - P.frame(f, 0)) < std::abs(Q.frame(best, 0) - P.frame(f, 0))))
+          best = g;
+      if (best >= 0) partner[static_cast<size_t>(f)] = best, shared[static_cast<size_t>(f)] = true;
+    }
+  }
+
   // What is left, within its role, nearest in the body frame.
   struct Candidate {
     double d;
@@ -145,7 +163,6 @@ SkeletonMatch match_skeletons(const Skeleton& reference, const Skeleton& target,
   // Reference nodes the target has no node for (a heel beside the toe, a fetlock node where the target's
   // leg has none) go with the nearest matched node of their own limb: the reference side of the paper's
   // followers.
-  std::vector<bool> shared(na, false);
   {
     std::vector<bool> matched(na, false);
     for (size_t r = 0; r < na; ++r) matched[r] = partner[r] >= 0;
@@ -157,22 +174,6 @@ SkeletonMatch match_skeletons(const Skeleton& reference, const Skeleton& target,
         partner[r] = partner[static_cast<size_t>(m)], shared[r] = true;
     }
   }
-  // A reference foot left over where the target shows fewer feet at that end (two legs drawn one over the
-  // other) goes with the target's foot nearest it along the trunk: the hidden leg is behind it.
-  for (const auto& [x, y] :
-       {std::make_pair(&P.front_feet, &Q.front_feet), std::make_pair(&P.hind_feet, &Q.hind_feet)}) {
-    if (x->size() <= y->size()) continue;
-    for (const int f : *x) {
-      if (partner[static_cast<size_t>(f)] >= 0) continue;
-      int best = -1;
-      for (const int g : *y)
-        if (taken[static_cast<size_t>(g)] &&
-            (best < 0 || std::abs(Q.frame(g, 0) - P.frame(f, 0)) < std::abs(Q.frame(best, 0) - P.frame(f, 0))))
-          best = g;
-      if (best >= 0) partner[static_cast<size_t>(f)] = best, shared[static_cast<size_t>(f)] = true;
-    }
-  }
-
   // Scores and confidence of every pair.
   const double plans = 0.5 + 0.5 * std::min(P.confidence, Q.confidence);
   for (size_t r = 0; r < na; ++r) {

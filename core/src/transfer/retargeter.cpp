@@ -537,8 +537,9 @@ void Retargeter::rematch() {
   node_pins_.clear();
   const std::set<int> stem = stem_nodes(target_skeleton_, T, stems_);
   for (Eigen::Index n = 0; n < nt; ++n) {
-    if (n == root_node_ || stem.count(T.nodes[static_cast<size_t>(n)].id)) continue;
-    if (gt.next[static_cast<size_t>(n)].size() == 1) continue;
+    if (n == root_node_ || stem.count(T.nodes[static_cast<size_t>(n)].id) ||
+        gt.next[static_cast<size_t>(n)].size() == 1)
+      continue;
     NodePin pin{-1, static_cast<int>(n), -1};
     double best = std::numeric_limits<double>::infinity();
     for (Eigen::Index f = 0; f < F_.rows(); ++f) {

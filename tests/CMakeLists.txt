@@ -5,7 +5,7 @@ include(GoogleTest)
 # otherwise at run time. Tests that need it skip themselves when it is absent.
 set(RETARGET2D_SHARED_DATA_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data")
 
-add_library(retarget2d_test_support STATIC support/test_support.cpp support/transfer_eval.cpp)
+add_library(retarget2d_test_support STATIC support/test_support.cpp support/transfer_eval.cpp support/match_score.cpp)
 target_include_directories(retarget2d_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(retarget2d_test_support PUBLIC retarget2d::core GTest::gtest PRIVATE PkgConfig::GIF retarget2d_warnings)
 target_compile_definitions(retarget2d_test_support PRIVATE

@@ -15,6 +15,7 @@
 #include "retarget2d/skeleton/skeleton_from_mask.h"
 #include "retarget2d/synth/animals.h"
 #include "retarget2d/synth/character.h"
+#include "support/match_score.h"
 #include "support/test_support.h"
 
 #include <nlohmann/json.hpp>
@@ -28,20 +29,13 @@
 #include <map>
 
 using namespace retarget2d;
+using test::drawn_side;
+using test::Landmarks;
+using test::score_match;
+using test::Side;
+using test::side_of;
 
 namespace {
-
-struct Landmarks {
-  std::vector<std::pair<std::string, Eigen::Vector2d>> items; // (kind, point): head, tail, front, hind
-};
-
-struct Side {
-  Skeleton skeleton;
-  Landmarks marks;
-  double size = 1;
-  cv::Mat picture; // BGRA
-  cv::Mat mask;    // CV_8U, the skeleton's
-};
 
 Landmarks from_json(const nlohmann::json& v) {
   Landmarks l;
@@ -56,11 +50,6 @@ Landmarks from_json(const nlohmann::json& v) {
   return l;
 }
 
-Side side_of(const cv::Mat& mask, const Landmarks& marks, const cv::Mat& picture) {
-  const cv::Rect box = cv::boundingRect(mask);
-  return {skeleton_from_mask(mask), marks, static_cast<double>(std::max(box.width, box.height) - 1), picture, mask};
-}
-
 // The drawing mirrored (k = 0) or turned clockwise by k quarter turns, its skeleton found anew.
 Side transformed(const Side& s, int k) {
   const int w = s.mask.cols, h = s.mask.rows;
@@ -70,7 +59,7 @@ Side transformed(const Side& s, int k) {
   if (k == 2) cv::rotate(s.mask, mask, cv::ROTATE_180);
   Landmarks marks = s.marks;
   for (auto& [kind, p] : marks.items)
-    p = k == 0 ? Eigen::Vector2d(w - 1 - p.x(), p.y())
+    p = k == 0   ? Eigen::Vector2d(w - 1 - p.x(), p.y())
         : k == 1 ? Eigen::Vector2d(h - 1 - p.y(), p.x())
                  : Eigen::Vector2d(w - 1 - p.x(), h - 1 - p.y());
   return side_of(mask, marks, cv::Mat());
@@ -83,46 +72,9 @@ std::vector<std::string> captions;
 // Confidence of every scored landmark's pair, right or wrong, for the ranking.
 std::vector<std::pair<double, bool>> ranked;
 
-// (right, reachable) as match_accuracy.py's score().
+// (right, reachable) as match_accuracy.py's score(), the landmarks' confidences kept for the ranking.
 std::pair<int, int> score(const SkeletonMatch& m, const Side& ref, const Side& tgt) {
-  std::map<int, int> partner;
-  std::map<int, double> confidence;
-  for (const auto& p : m.pairs) partner[p.reference] = p.target, confidence[p.reference] = p.confidence;
-  std::map<std::string, std::pair<int, int>> kinds;
-  for (const auto& [kind, pt] : ref.marks.items) {
-    auto& k = kinds[kind];
-    ++k.first;
-    const Skeleton::Node* best = nullptr;
-    for (const auto& n : ref.skeleton.nodes)
-      if (!best || (Eigen::Vector2d(n.x, n.y) - pt).norm() < (Eigen::Vector2d(best->x, best->y) - pt).norm()) best = &n;
-    if (!best || (Eigen::Vector2d(best->x, best->y) - pt).norm() > 0.08 * ref.size || !partner.count(best->id)) {
-      if (std::getenv("DEBUG") && best)
-        std::printf("  %s: ref node %d (%.0f %.0f) %.0f px from it (8 %%: %.0f), %s\n", kind.c_str(), best->id, best->x,
-                    best->y, (Eigen::Vector2d(best->x, best->y) - pt).norm(), 0.08 * ref.size,
-                    partner.count(best->id) ? "matched" : "unmatched");
-      continue;
-    }
-    const Skeleton::Node& q = node(tgt.skeleton, partner[best->id]);
-    const std::pair<std::string, Eigen::Vector2d>* near = nullptr;
-    for (const auto& it : tgt.marks.items)
-      if (!near || (it.second - Eigen::Vector2d(q.x, q.y)).norm() < (near->second - Eigen::Vector2d(q.x, q.y)).norm())
-        near = &it;
-    const bool right =
-        near && near->first == kind && (near->second - Eigen::Vector2d(q.x, q.y)).norm() <= 0.10 * tgt.size;
-    k.second += right;
-    if (std::getenv("DEBUG"))
-      std::printf("  %s: ref node %d (%.0f %.0f) -> target (%.0f %.0f) nearest landmark %s: %s\n", kind.c_str(),
-                  best->id, best->x, best->y, q.x, q.y, near ? near->first.c_str() : "-", right ? "right" : "wrong");
-    ranked.emplace_back(confidence[best->id], right);
-  }
-  int right = 0, reach = 0;
-  for (const auto& [kind, k] : kinds) {
-    int can = 0;
-    for (const auto& it : tgt.marks.items) can += it.first == kind;
-    can = std::min(k.first, can);
-    reach += can, right += std::min(k.second, can);
-  }
-  return {right, reach};
+  return score_match(m, ref, tgt, &ranked);
 }
 
 // Body-plan tips right (the matcher's first step): each landmark's tip of the same kind in the plan (the
@@ -202,19 +154,7 @@ int main(int argc, char** argv) {
   const auto found = argc > 1 ? std::optional<std::string>(argv[1]) : test::shared_data();
   Totals six;
   header("the project's six pairs (landmarks right, in %)");
-  auto drawn = [](const std::string& animal, unsigned seed = 0) {
-    const DrawnCharacter c = draw_character(animal_anatomy(animal, seed), 1000);
-    cv::Mat mask;
-    cv::extractChannel(c.image, mask, 3);
-    Landmarks l;
-    l.items.push_back({"head", c.head_tip});
-    if (std::find(c.hidden.begin(), c.hidden.end(), "tail_tip") == c.hidden.end())
-      l.items.push_back({"tail", c.tail_tip});
-    for (const auto& p : c.front_hooves) l.items.push_back({"front", p});
-    for (const auto& p : c.hind_hooves) l.items.push_back({"hind", p});
-    return side_of(mask > 127, l, c.image);
-  };
-  for (const auto& [a, b] : paper_pairs()) row(a, b, drawn(a), drawn(b), six);
+  for (const auto& [a, b] : paper_pairs()) row(a, b, drawn_side(a), drawn_side(b), six);
   footer("six pairs", six);
   // Randomised populations: the same six pairs with each character drawn with new proportions and pose
   // (seeds 1 to 4: legs, thickness, neck, head, short or no tails, standing to galloping).
@@ -222,7 +162,7 @@ int main(int argc, char** argv) {
   std::printf("randomised populations (seeds 1 to 4 of both characters)\n");
   for (unsigned seed = 1; seed <= 4; ++seed)
     for (const auto& [a, b] : paper_pairs()) {
-      const Side ra = drawn(a, seed), tb = drawn(b, seed + 10);
+      const Side ra = drawn_side(a, seed), tb = drawn_side(b, seed + 10);
       const size_t keep = ranked.size(), shown = overlays.size();
       const SkeletonMatch m = match_skeletons(ra.skeleton, tb.skeleton);
       const auto [r, n] = score(m, ra, tb);
@@ -236,7 +176,7 @@ int main(int argc, char** argv) {
   std::pair<int, int> tips{0, 0};
   for (const std::string& animal : animal_names())
     for (unsigned seed = 0; seed < 16; ++seed) {
-      const auto [r, n] = plan_tips(drawn(animal, seed));
+      const auto [r, n] = plan_tips(drawn_side(animal, seed));
       tips.first += r, tips.second += n;
     }
   std::printf("body-plan tips right: %d/%d (8 animals, seeds 0 to 15)\n", tips.first, tips.second);

@@ -5,6 +5,7 @@
 #include "retarget2d/skeleton/skeleton_from_mask.h"
 #include "retarget2d/synth/animals.h"
 #include "retarget2d/synth/character.h"
+#include "support/match_score.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -166,6 +167,21 @@ TEST(MatchSkeletons, AReferenceFootTheTargetDrawsBehindAnotherGoesWithIt) {
       if (p.reference == a.nodes[static_cast<size_t>(f)].id) onto += p.target == foot, shared += p.shared;
   EXPECT_EQ(onto, 2);
   EXPECT_EQ(shared, 1);
+}
+
+// The population test: the paper's six pairs with both characters drawn anew (seeds 1 to 4 and 11 to
+// 14: thick legs, long necks, short or no tails, standing to galloping), scored as the shared accuracy tool
+// scores. Measured 122/134 (91.0 %; match_table prints it): the goal is 90 %.
+TEST(MatchSkeletons, RandomisedPopulationsMatchNineInTen) {
+  int right = 0, reach = 0;
+  for (unsigned seed = 1; seed <= 4; ++seed)
+    for (const auto& [a, b] : paper_pairs()) {
+      const test::Side ra = test::drawn_side(a, seed), tb = test::drawn_side(b, seed + 10);
+      const auto [r, n] = test::score_match(match_skeletons(ra.skeleton, tb.skeleton), ra, tb);
+      right += r, reach += n;
+    }
+  std::cout << "randomised pairs: " << right << "/" << reach << " landmarks right\n";
+  EXPECT_GE(right, 0.9 * reach);
 }
 
 TEST(MatchSkeletons, SkeletonsWithoutJunctionsStillGetABestEffortMatch) {

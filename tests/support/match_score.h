@@ -1,0 +1,44 @@
+#pragma once
+#include "retarget2d/matching/match_skeletons.h"
+#include "retarget2d/skeleton/skeleton.h"
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+// Matching scored as ../shared/tools/match_accuracy.py scores it, shared by the matching tests and the
+// accuracy table (README).
+namespace retarget2d::test {
+
+struct Landmarks {
+  std::vector<std::pair<std::string, Eigen::Vector2d>> items; // (kind, point): head, tail, front, hind
+};
+
+// One side of a pair: a drawing's skeleton, its landmarks and its size.
+struct Side {
+  Skeleton skeleton;
+  Landmarks marks;
+  double size = 1;
+  cv::Mat picture; // BGRA
+  cv::Mat mask;    // CV_8U, the skeleton's
+};
+
+// The skeleton of `mask` (CV_8U, nonzero on the character) with its landmarks.
+Side side_of(const cv::Mat& mask, const Landmarks& marks, const cv::Mat& picture);
+
+// One of the project's animals drawn 1000 pixels wide with `seed` (0: the canonical character), with its
+// ground-truth tips as landmarks (a hidden tail left out).
+Side drawn_side(const std::string& animal, unsigned seed = 0);
+
+// (right, reachable) landmarks, as match_accuracy.py's score(): the reference node nearest each landmark,
+// within 8 % of the reference's size, must be matched to a target node whose nearest target landmark is of
+// the same kind and within 10 % of the target's size; a kind counts at most as often as both sides have it.
+// `ranked`, when given, gets (the pair's confidence, right) for every landmark whose node is matched.
+// DEBUG=1 in the environment prints every landmark's verdict.
+std::pair<int, int> score_match(const SkeletonMatch& m, const Side& ref, const Side& tgt,
+                                std::vector<std::pair<double, bool>>* ranked = nullptr);
+
+} // namespace retarget2d::test

@@ -596,6 +596,10 @@ void cut_touching_limbs(cv::Mat& mask, double size) {
   for (size_t k = 0; k < contours.size(); ++k)
     if (hierarchy[k][3] < 0 && cv::contourArea(contours[k]) > cv::contourArea(contours[outer])) outer = k;
   const double area = cv::contourArea(contours[outer]);
+  std::vector<size_t> holes;
+  for (size_t k = 0; k < contours.size(); ++k)
+    if (hierarchy[k][3] == static_cast<int>(outer) && cv::contourArea(contours[k]) >= area / 400) holes.push_back(k);
+  if (holes.empty()) return;
   const cv::Moments moments = cv::moments(mask, true);
   const Eigen::Vector2d centre(moments.m10 / moments.m00, moments.m01 / moments.m00);
   const auto wedge = [&](const std::vector<cv::Point>& c, size_t i, int w) {
@@ -611,8 +615,7 @@ void cut_touching_limbs(cv::Mat& mask, double size) {
     return out ? angle : 360 - angle;
   };
   const auto point = [](const cv::Point& q) { return Eigen::Vector2d(q.x, q.y); };
-  for (size_t k = 0; k < contours.size(); ++k) {
-    if (hierarchy[k][3] != static_cast<int>(outer) || cv::contourArea(contours[k]) < area / 400) continue;
+  for (const size_t k : holes) {
     const auto &H = contours[k], &O = contours[outer];
     double far = 0;
     for (const auto& q : H) far = std::max(far, (point(q) - centre).norm());
@@ -622,8 +625,10 @@ void cut_touching_limbs(cv::Mat& mask, double size) {
       if ((point(H[i]) - centre).norm() < 0.85 * far) continue;
       size_t j = 0;
       double d = INFINITY;
-      for (size_t m = 0; m < O.size(); ++m)
-        if ((point(O[m]) - point(H[i])).norm() < d) d = (point(O[m]) - point(H[i])).norm(), j = m;
+      for (size_t m = 0; m < O.size(); ++m) {
+        const double e = (point(O[m]) - point(H[i])).norm();
+        if (e < d) d = e, j = m;
+      }
       if (d >= best) continue;
       const int w = std::max(3, static_cast<int>(std::lround(std::max(d, 0.015 * size))));
       if (wedge(H, i, w) < 120 && wedge(O, j, w) < 120) best = d, from = H[i], to = O[j];

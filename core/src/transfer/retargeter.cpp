@@ -338,7 +338,7 @@ void Retargeter::rematch() {
     }
     int ra = ref_of[static_cast<size_t>(a)], rd = ref_of[static_cast<size_t>(d)];
     if (ra < 0 || rd < 0 || ra == rd) continue;
-    {
+    if (degree[static_cast<size_t>(a)] >= 3 || degree[static_cast<size_t>(d)] >= 3) {
       // At a target junction several reference nodes may be matched to one (a shoulder the motion finds
       // per leg beside the junction both legs leave): the chord starts (or ends) at the one of them on the
       // reference path between its ends that is nearest the other end, so it never runs up one leg and

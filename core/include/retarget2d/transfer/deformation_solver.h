@@ -18,12 +18,14 @@ namespace retarget2d {
 // weights. Not a new frame: new gradients G or new constraint positions P are only a new right-hand side
 // (so neither are new eta, gamma or beta, which change G).
 struct DeformationSolver {
-  struct Factor; // CHOLMOD's, kept out of this header
+  // CHOLMOD's factor and the solve's workspaces, kept out of this header. Copies of a solver share them:
+  // one solve at a time per factor.
+  struct Factor;
   std::shared_ptr<Factor> factor;
-  Eigen::SparseMatrix<double> At; // #V by 2#F: the gradient operator scaled by sqrt(area), transposed
-  Eigen::VectorXd root_area;      // #F sqrt(area) of each face, for the right-hand side
-  Eigen::VectorXi constrained;    // #C constrained vertex indices
-  Eigen::VectorXd weight;         // #C their weights, times the mesh's area
+  Eigen::MatrixX3i F;           // #F by 3 the mesh's faces
+  Eigen::MatrixXd coefficients; // #F by 6 the rows of D_f's two columns in q1, q2, q3, times the area
+  Eigen::VectorXi constrained;  // #C constrained vertex indices
+  Eigen::VectorXd weight;       // #C their weights, times the mesh's area
   Eigen::Index vertices = 0, faces = 0;
 };
 

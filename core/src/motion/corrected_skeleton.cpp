@@ -10,10 +10,17 @@ CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector
   Skeleton& s = out.skeleton;
   std::vector<bool> taken(borders.size(), false);
   auto radius = [&](double r, const PartBorder& b) { return r > 0 ? r : b.thickness / 2; };
-  // A joint found twice (a thin band of faces between two parts has a border on each side) is taken once.
+  const auto shared_part = [&](size_t j, size_t k) {
+    const PartBorder &x = borders[j], &y = borders[k];
+    return x.a == y.a || x.a == y.b || x.b == y.a || x.b == y.b;
+  };
+  // A joint found twice (a thin band of faces between two parts has a border on each side, both sharing
+  // the band) is taken once. Borders of other parts nearby are other joints: where a near and a far leg
+  // part, each has its elbow within the junction's radius.
   auto take = [&](size_t j, double r) {
     for (size_t k = 0; k < borders.size(); ++k)
-      if ((borders[k].point - borders[j].point).norm() <= r) taken[k] = true;
+      if (shared_part(j, k) && (borders[k].point - borders[j].point).norm() <= std::max(r, borders[j].thickness))
+        taken[k] = true;
     taken[j] = true;
   };
 
@@ -45,8 +52,12 @@ CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector
     }
   }
 
-  // Joints no node took: a connection node where a bone passes close, away from the bone's own ends.
-  for (size_t j = 0; j < borders.size(); ++j) {
+  // Joints no node took, those that turn most first: a connection node where a bone passes close, away
+  // from the bone's own ends.
+  std::vector<size_t> order(borders.size());
+  for (size_t j = 0; j < order.size(); ++j) order[j] = j;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return borders[a].turn > borders[b].turn; });
+  for (const size_t j : order) {
     if (!borders[j].joint || taken[j]) continue;
     const Eigen::Vector2d q = borders[j].point;
     double best = std::numeric_limits<double>::infinity();
@@ -62,12 +73,18 @@ CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector
     }
     if (!std::isfinite(best)) continue;
     const Skeleton::Bone old = s.bones[bone];
-    const Skeleton::Node& from = node(s, old.from);
-    const Skeleton::Node& to = node(s, old.to);
-    // Not inside either end's radius: that end is the joint already, or too close to tell.
+    // Not at either end: within its radius of an end that sits on a joint of the same parts (that end is
+    // this joint already), or within half of it (too close to tell).
     const double r =
         old.radius.size() == old.path.rows() && old.radius(at) > 0 ? old.radius(at) : borders[j].thickness / 2;
-    if ((Eigen::Vector2d(from.x, from.y) - q).norm() < r || (Eigen::Vector2d(to.x, to.y) - q).norm() < r) continue;
+    const auto at_end = [&](int id) {
+      size_t e = 0;
+      while (s.nodes[e].id != id) ++e;
+      const double d = (Eigen::Vector2d(s.nodes[e].x, s.nodes[e].y) - q).norm();
+      const int k = out.joint[e];
+      return d < 0.5 * r || (d < r && (k < 0 || shared_part(j, static_cast<size_t>(k))));
+    };
+    if (at_end(old.from) || at_end(old.to)) continue;
     Skeleton::Node c{static_cast<int>(s.nodes.size()), q.x(), q.y(), 'C', r};
     for (const auto& n : s.nodes) c.id = std::max(c.id, n.id + 1);
     s.nodes.push_back(c);

@@ -15,8 +15,6 @@ cv::Mat gradient_texture() {
   return t;
 }
 
-} // namespace
-
 TEST(RenderTextured, TheRestPoseRedrawsItsTexture) {
   const cv::Mat tex = gradient_texture();
   Eigen::MatrixX2d V(4, 2);
@@ -47,27 +45,42 @@ TEST(RenderTextured, AMovedMeshCarriesItsTextureAndLaterFacesCoverEarlierOnes) {
   EXPECT_GT(both.at<cv::Vec4b>(2, 2)[0], 150); // texture from x ~ 50
 }
 
-// Two blocks of quads side by side with a 2-pixel cut between them, on a picture opaque over both and the
-// cut: the faces along the cut are beside a slit, the faces along the outline are not.
-TEST(RenderTextured, SlitFacesAreTheOnesAlongACutThroughThePicture) {
-  std::vector<Eigen::RowVector2d> points;
-  std::vector<Eigen::RowVector3i> faces;
-  for (const double x0 : {10.0, 32.0}) {
-    const int base = static_cast<int>(points.size());
-    for (int j = 0; j < 3; ++j)
-      for (int i = 0; i < 3; ++i) points.emplace_back(x0 + 10 * i, 10 + 20 * j);
-    for (int j = 0; j < 2; ++j)
-      for (int i = 0; i < 2; ++i) {
-        const int a = base + 3 * j + i;
-        faces.emplace_back(a, a + 1, a + 4), faces.emplace_back(a, a + 4, a + 3);
-      }
+// Two blocks of quads side by side (x 10 to 30 and 32 to 52, y 10 to 50) with a 2-pixel cut between
+// them, on a picture opaque over both and the cut.
+struct CutBlocks {
+  Eigen::MatrixX2d T;
+  Eigen::MatrixX3i F;
+  cv::Mat picture;
+  CutBlocks() {
+    std::vector<Eigen::RowVector2d> points;
+    std::vector<Eigen::RowVector3i> faces;
+    for (const double x0 : {10.0, 32.0}) {
+      const int base = static_cast<int>(points.size());
+      for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i) points.emplace_back(x0 + 10 * i, 10 + 20 * j);
+      for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 2; ++i) {
+          const int a = base + 3 * j + i;
+          faces.emplace_back(a, a + 1, a + 4), faces.emplace_back(a, a + 4, a + 3);
+        }
+    }
+    T.resize(static_cast<Eigen::Index>(points.size()), 2);
+    F.resize(static_cast<Eigen::Index>(faces.size()), 3);
+    for (size_t k = 0; k < points.size(); ++k) T.row(static_cast<Eigen::Index>(k)) = points[k];
+    for (size_t k = 0; k < faces.size(); ++k) F.row(static_cast<Eigen::Index>(k)) = faces[k];
+    picture = cv::Mat(64, 64, CV_8UC4, cv::Scalar(0, 0, 0, 0));
+    cv::rectangle(picture, cv::Rect(10, 10, 42, 40), cv::Scalar(200, 150, 100, 255), cv::FILLED);
   }
-  Eigen::MatrixX2d T(static_cast<Eigen::Index>(points.size()), 2);
-  Eigen::MatrixX3i F(static_cast<Eigen::Index>(faces.size()), 3);
-  for (size_t k = 0; k < points.size(); ++k) T.row(static_cast<Eigen::Index>(k)) = points[k];
-  for (size_t k = 0; k < faces.size(); ++k) F.row(static_cast<Eigen::Index>(k)) = faces[k];
-  cv::Mat picture(64, 64, CV_8UC4, cv::Scalar(0, 0, 0, 0));
-  cv::rectangle(picture, cv::Rect(10, 10, 42, 40), cv::Scalar(200, 150, 100, 255), cv::FILLED);
+};
+
+} // namespace
+
+// The faces along the cut are beside a slit, the faces along the outline are not.
+TEST(RenderTextured, SlitFacesAreTheOnesAlongACutThroughThePicture) {
+  const CutBlocks b;
+  const Eigen::MatrixX2d& T = b.T;
+  const Eigen::MatrixX3i& F = b.F;
+  const cv::Mat& picture = b.picture;
   const std::vector<bool> slit = slit_faces(picture, T, F);
   // The cut's own vertices are the middle ones of its two sides (at its ends, the outline turns: the corners
   // look out past the picture).
@@ -80,6 +93,25 @@ TEST(RenderTextured, SlitFacesAreTheOnesAlongACutThroughThePicture) {
     beside += by_cut;
   }
   EXPECT_EQ(beside, 6);
+}
+
+// A slit barely open is closed, painted from its sides; one opened wide shows the background between
+// the two edges the mesh draws, with nothing of either side poking into it.
+TEST(RenderTextured, ASlitBarelyOpenIsClosedAndOneOpenedWideShowsItsEdges) {
+  const CutBlocks b;
+  const cv::Size canvas(100, 64);
+  Eigen::MatrixX2d V = b.T;
+  for (Eigen::Index v = 9; v < V.rows(); ++v) V(v, 0) += 2; // the right block: the cut 4 pixels wide
+  cv::Mat out = render_slit(b.picture, b.T, V, b.F, canvas, 8, 0);
+  for (int y = 12; y < 48; ++y)
+    for (int x = 30; x < 34; ++x) EXPECT_EQ(out.at<cv::Vec4b>(y, x)[3], 255) << x << ", " << y;
+  EXPECT_EQ(out.at<cv::Vec4b>(30, 5)[3], 0) << "the outline stays where it is";
+  for (Eigen::Index v = 9; v < V.rows(); ++v) V(v, 0) += 28; // now 32 pixels wide
+  out = render_slit(b.picture, b.T, V, b.F, canvas, 8, 0);
+  for (int y = 0; y < canvas.height; ++y)
+    for (int x = 31; x < 61; ++x) EXPECT_EQ(out.at<cv::Vec4b>(y, x)[3], 0) << x << ", " << y;
+  EXPECT_EQ(out.at<cv::Vec4b>(30, 29)[3], 255);
+  EXPECT_EQ(out.at<cv::Vec4b>(30, 62)[3], 255);
 }
 
 TEST(ContactSheet, LaysOutCellsWithCaptions) {

@@ -25,6 +25,37 @@ cv::Vec4d sample(const cv::Mat& tex, double x, double y) {
   return out;
 }
 
+// Paints the pixels flagged in `holes` (CV_8U, changed) from their unflagged neighbours, growing inwards
+// from the rim: each pass gives the flagged pixels touching painted ones their painted neighbours' mean
+// colour.
+void paint_from_rim(cv::Mat& bgra, cv::Mat& holes) {
+  std::vector<cv::Point> left;
+  cv::findNonZero(holes, left);
+  while (!left.empty()) {
+    std::vector<std::pair<cv::Point, cv::Vec4b>> painted;
+    std::vector<cv::Point> still;
+    for (const cv::Point& p : left) {
+      cv::Vec4i sum(0, 0, 0, 0);
+      int count = 0;
+      for (const cv::Point d : {cv::Point(1, 0), cv::Point(-1, 0), cv::Point(0, 1), cv::Point(0, -1)}) {
+        const cv::Point q = p + d;
+        if (q.x < 0 || q.y < 0 || q.x >= bgra.cols || q.y >= bgra.rows || holes.at<uchar>(q)) continue;
+        const cv::Vec4b c = bgra.at<cv::Vec4b>(q);
+        sum += cv::Vec4i(c[0], c[1], c[2], c[3]), ++count;
+      }
+      if (count == 0) {
+        still.push_back(p);
+        continue;
+      }
+      painted.emplace_back(p, cv::Vec4b(static_cast<uchar>(sum[0] / count), static_cast<uchar>(sum[1] / count),
+                                        static_cast<uchar>(sum[2] / count), 255));
+    }
+    if (painted.empty()) break;
+    for (const auto& [p, c] : painted) bgra.at<cv::Vec4b>(p) = c, holes.at<uchar>(p) = 0;
+    left.swap(still);
+  }
+}
+
 } // namespace
 
 cv::Mat render_textured(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eigen::MatrixX2d& V,
@@ -80,34 +111,7 @@ void fill_small_holes(cv::Mat& bgra, double max_area) {
   cv::Mat holes(bgra.size(), CV_8U);
   for (int y = 0; y < bgra.rows; ++y)
     for (int x = 0; x < bgra.cols; ++x) holes.at<uchar>(y, x) = small[static_cast<size_t>(labels.at<int>(y, x))];
-  if (cv::countNonZero(holes) == 0) return;
-  // Grow inwards from the rim: each pass gives the hole pixels touching painted ones their painted
-  // neighbours' mean colour.
-  std::vector<cv::Point> left;
-  cv::findNonZero(holes, left);
-  while (!left.empty()) {
-    std::vector<std::pair<cv::Point, cv::Vec4b>> painted;
-    std::vector<cv::Point> still;
-    for (const cv::Point& p : left) {
-      cv::Vec4i sum(0, 0, 0, 0);
-      int count = 0;
-      for (const cv::Point d : {cv::Point(1, 0), cv::Point(-1, 0), cv::Point(0, 1), cv::Point(0, -1)}) {
-        const cv::Point q = p + d;
-        if (q.x < 0 || q.y < 0 || q.x >= bgra.cols || q.y >= bgra.rows || holes.at<uchar>(q)) continue;
-        const cv::Vec4b c = bgra.at<cv::Vec4b>(q);
-        sum += cv::Vec4i(c[0], c[1], c[2], c[3]), ++count;
-      }
-      if (count == 0) {
-        still.push_back(p);
-        continue;
-      }
-      painted.emplace_back(p, cv::Vec4b(static_cast<uchar>(sum[0] / count), static_cast<uchar>(sum[1] / count),
-                                        static_cast<uchar>(sum[2] / count), 255));
-    }
-    if (painted.empty()) break;
-    for (const auto& [p, c] : painted) bgra.at<cv::Vec4b>(p) = c, holes.at<uchar>(p) = 0;
-    left.swap(still);
-  }
+  paint_from_rim(bgra, holes);
 }
 
 std::vector<bool> slit_faces(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eigen::MatrixX3i& F) {
@@ -151,42 +155,37 @@ std::vector<bool> slit_faces(const cv::Mat& texture, const Eigen::MatrixX2d& T, 
 cv::Mat render_slit(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eigen::MatrixX2d& V,
                     const Eigen::MatrixX3i& F, cv::Size canvas, double grow, double pinhole,
                     const std::vector<int>& order, const std::vector<bool>& given) {
-  const std::vector<bool> beside = given.empty() ? slit_faces(texture, T, F) : given;
-  // Front to back, so that where a slit opens the leg behind shows in the gap rather than the one in front
-  // spilling its outline stroke into it.
-  std::vector<int> back = order;
-  if (back.empty())
-    for (int f = 0; f < F.rows(); ++f) back.push_back(f);
-  std::reverse(back.begin(), back.end());
-  std::vector<int> grown;
-  for (const int f : back)
-    if (beside[static_cast<size_t>(f)]) grown.push_back(f);
-  // Each grown face with corners of its own, stretching its own texture.
-  const Eigen::Index n = static_cast<Eigen::Index>(grown.size());
-  Eigen::MatrixX2d V3(3 * n, 2), T3(3 * n, 2);
-  Eigen::MatrixX3i F3(n, 3);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const int f = grown[static_cast<size_t>(i)];
-    const Eigen::RowVector2d c = (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2))) / 3.0;
-    double reach = std::numeric_limits<double>::infinity(); // centroid to the nearest vertex
-    for (int k = 0; k < 3; ++k) reach = std::min(reach, (V.row(F(f, k)) - c).norm());
-    const double scale = reach > 1e-9 ? 1 + grow / reach : 1;
-    for (int k = 0; k < 3; ++k) {
-      V3.row(3 * i + k) = c + scale * (V.row(F(f, k)) - c);
-      T3.row(3 * i + k) = T.row(F(f, k));
-      F3(i, k) = static_cast<int>(3 * i + k);
+  cv::Mat out = render_textured(texture, T, V, F, canvas, order);
+  if (grow > 0) {
+    // The faces beside the slits cover a band along each side of every slit; closing that band (a disk of
+    // radius `grow`) finds the cracks between its sides, which are painted from their rims. A slit opened
+    // wider shows what is behind it, with the legs' edges as the mesh draws them (growing each face about
+    // its centroid instead had their corners poke out past those edges as a sawtooth).
+    const std::vector<bool> beside = given.empty() ? slit_faces(texture, T, F) : given;
+    cv::Mat band = cv::Mat::zeros(canvas, CV_8U);
+    constexpr int kShift = 4;
+    for (Eigen::Index f = 0; f < F.rows(); ++f) {
+      if (!beside[static_cast<size_t>(f)]) continue;
+      cv::Point tri[3];
+      for (int k = 0; k < 3; ++k)
+        tri[k] = cv::Point(static_cast<int>(std::lround(V(F(f, k), 0) * (1 << kShift))),
+                           static_cast<int>(std::lround(V(F(f, k), 1) * (1 << kShift))));
+      cv::fillConvexPoly(band, tri, 3, cv::Scalar(255), cv::LINE_8, kShift);
+    }
+    const cv::Rect box = cv::boundingRect(band);
+    if (box.area() > 0) {
+      const int r = static_cast<int>(std::ceil(grow));
+      const cv::Rect roi = (box + cv::Size(4 * r, 4 * r) - cv::Point(2 * r, 2 * r)) & cv::Rect(cv::Point(0, 0), canvas);
+      cv::Mat closed;
+      cv::morphologyEx(band(roi), closed, cv::MORPH_CLOSE,
+                       cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * r + 1, 2 * r + 1}));
+      std::vector<cv::Mat> channels;
+      cv::split(out, channels);
+      cv::Mat cracks = cv::Mat::zeros(canvas, CV_8U);
+      cracks(roi) = closed & (channels[3](roi) < 128);
+      paint_from_rim(out, cracks);
     }
   }
-  cv::Mat out = render_textured(texture, T3, V3, F3, canvas); // in `grown` order
-  const cv::Mat top = render_textured(texture, T, V, F, canvas, order);
-  for (int y = 0; y < out.rows; ++y)
-    for (int x = 0; x < out.cols; ++x) {
-      const cv::Vec4b a = top.at<cv::Vec4b>(y, x);
-      cv::Vec4b& b = out.at<cv::Vec4b>(y, x);
-      const int alpha = a[3];
-      for (int k = 0; k < 3; ++k) b[k] = static_cast<uchar>((a[k] * alpha + b[k] * (255 - alpha)) / 255);
-      b[3] = static_cast<uchar>(alpha + b[3] * (255 - alpha) / 255);
-    }
   fill_small_holes(out, pinhole);
   return out;
 }

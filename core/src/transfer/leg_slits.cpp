@@ -81,9 +81,20 @@ std::vector<cv::Point> along_strokes(const cv::Mat& mask, const cv::Mat& picture
     const int k = from.at<int>(path.back());
     path.emplace_back(k % mask.cols, k / mask.cols);
   }
-  path.push_back(stem.front()); // out through the notch
   std::reverse(path.begin(), path.end());
-  return path;
+  // The cheapest 8-connected way through a stroke of even darkness zigzags from pixel to pixel, and a
+  // mesh cut along a zigzag shows it as a sawtooth once the legs part: smoothed over a quarter of the
+  // leg's thickness (ends kept), the cut runs along the stroke as a pen would.
+  const int half = std::max(1, static_cast<int>(std::lround(0.25 * r)));
+  std::vector<cv::Point> smooth{stem.front()}; // out through the notch
+  for (int i = 0; i < static_cast<int>(path.size()); ++i) {
+    const int w = std::min({half, i, static_cast<int>(path.size()) - 1 - i});
+    cv::Point2d sum(0, 0);
+    for (int k = i - w; k <= i + w; ++k) sum += cv::Point2d(path[static_cast<size_t>(k)]);
+    smooth.emplace_back(static_cast<int>(std::lround(sum.x / (2 * w + 1))),
+                        static_cast<int>(std::lround(sum.y / (2 * w + 1))));
+  }
+  return smooth;
 }
 
 } // namespace

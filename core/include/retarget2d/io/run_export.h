@@ -11,7 +11,7 @@ namespace retarget2d {
 struct RunExport {
   bool obj = true, png = true, mp4 = true, gif = false; // --formats
   double fps = 24;
-  double grow = 8; // pixels each triangle's underlay grows by (see render_frame): hides slits barely open
+  double grow = 8; // slits open by less than about twice this (pixels) are drawn closed (render_slit)
   // Called after each frame is solved and after each is rendered: (stage, done, total).
   std::function<void(const char* stage, int done, int total)> progress;
 };

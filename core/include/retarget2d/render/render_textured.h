@@ -28,12 +28,10 @@ void fill_small_holes(cv::Mat& bgra, double max_area);
 // Returns #F flags.
 std::vector<bool> slit_faces(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eigen::MatrixX3i& F);
 
-// A slit character (target_from_image) drawn: first an underlay of the faces beside its slits
-// (slit_faces), each grown by `grow` pixels about its centroid and stretching its own texture (sampling
-// past its edge would bring the other side of the slit, or the background past the outline, into it),
-// drawn front to back so that a slit opened between overlapping legs shows the far leg, not the near
-// leg's outline stroke; then render_textured over it; then fill_small_holes up to `pinhole` pixels for
-// slits closed again.
+// A slit character (target_from_image) drawn: render_textured, then the cracks of slits barely open
+// closed (gaps narrower than about 2 `grow` pixels between faces beside a slit, slit_faces) and painted
+// from their rims, then fill_small_holes up to `pinhole` pixels. A slit opened wider shows what lies
+// behind it between the two edges as the mesh draws them.
 //   order   face indices back to front (empty: 0 .. #F-1), as render_textured's
 //   beside  slit_faces(texture, T, F), which depends on the rest pose only: computed once for many
 //           frames (empty: computed here)

@@ -15,12 +15,58 @@ namespace retarget2d {
 
 namespace {
 
+// The slit moved off the stroke it follows onto the far leg's side, so the near leg, whose outline the
+// stroke is, keeps all of it once the legs part (cut through the stroke's middle, both legs showed half a
+// stroke). The near leg is the side of the cut with more of the corridor (the stem's width around it): it
+// covers the far one there.
+// At each point the stroke's far edge is the first light pixel along the normal; the slit's near edge goes
+// there. Nothing moves on a flat silhouette (no stroke) or where no far edge lies within a third of the
+// leg's thickness.
+std::vector<cv::Point> beside_stroke(const std::vector<cv::Point>& path, const cv::Mat& corridor, const cv::Mat& grey,
+                                     double lo, double hi, double r, int width) {
+  if (hi - lo < 48 || path.size() < 3) return path;
+  const auto light = [&](const cv::Point2d& q) {
+    const cv::Point c(static_cast<int>(std::lround(q.x)), static_cast<int>(std::lround(q.y)));
+    return c.x >= 0 && c.y >= 0 && c.x < grey.cols && c.y < grey.rows && grey.at<uchar>(c) > lo + 0.5 * (hi - lo);
+  };
+  const int reach = std::max(2, static_cast<int>(std::lround(r / 3)));
+  std::vector<cv::Point2d> normal(path.size());
+  for (size_t i = 0; i < path.size(); ++i) {
+    const cv::Point2d d = cv::Point2d(path[std::min(i + 2, path.size() - 1)] - path[i >= 2 ? i - 2 : 0]);
+    const double len = std::hypot(d.x, d.y);
+    normal[i] = len > 0 ? cv::Point2d(-d.y / len, d.x / len) : cv::Point2d(0, 0);
+  }
+  // Which way the normal points to the far side: the way the corridor ends sooner.
+  const auto in_corridor = [&](const cv::Point2d& q) {
+    const cv::Point c(static_cast<int>(std::lround(q.x)), static_cast<int>(std::lround(q.y)));
+    return c.x >= 0 && c.y >= 0 && c.x < corridor.cols && c.y < corridor.rows && corridor.at<uchar>(c) != 0;
+  };
+  double vote = 0;
+  for (size_t i = 0; i < path.size(); ++i)
+    for (const int sign : {1, -1})
+      for (int t = 1; t <= 2 * r && in_corridor(cv::Point2d(path[i]) + sign * t * normal[i]); ++t) vote -= sign;
+  if (vote == 0) return path;
+  const double far = vote > 0 ? 1 : -1;
+  std::vector<double> offset(path.size(), -1);
+  for (size_t i = 0; i < path.size(); ++i)
+    for (int t = 1; t <= reach && offset[i] < 0; ++t)
+      if (light(cv::Point2d(path[i]) + far * t * normal[i])) offset[i] = t;
+  std::vector<cv::Point> out = path;
+  for (size_t i = 1; i < path.size(); ++i) { // the notch end stays
+    if (offset[i] < 0) continue;
+    const cv::Point2d q = cv::Point2d(path[i]) + far * (offset[i] + 0.5 * width) * normal[i];
+    const cv::Point c(static_cast<int>(std::lround(q.x)), static_cast<int>(std::lround(q.y)));
+    if (c.x >= 0 && c.y >= 0 && c.x < corridor.cols && c.y < corridor.rows && corridor.at<uchar>(c)) out[i] = c;
+  }
+  return out;
+}
+
 // The slit's way from the notch to its end through a drawing: where the near leg is drawn over the far
 // one, its outline stroke separates them, so the cut follows the darkest way (the least-cost path, darkness
 // relative to the corridor's own range) within a corridor of one leg thickness around the stem. On a flat
 // silhouette every way costs the same per pixel and the path is the stem's straightest.
 std::vector<cv::Point> along_strokes(const cv::Mat& mask, const cv::Mat& picture, const std::vector<cv::Point>& stem,
-                                     double r) {
+                                     double r, int width) {
   cv::Mat corridor = cv::Mat::zeros(mask.size(), CV_8U);
   cv::polylines(corridor, stem, false, cv::Scalar(255), std::max(3, static_cast<int>(std::lround(2 * r))), cv::LINE_8);
   cv::Mat inner;
@@ -94,7 +140,7 @@ std::vector<cv::Point> along_strokes(const cv::Mat& mask, const cv::Mat& picture
     smooth.emplace_back(static_cast<int>(std::lround(sum.x / (2 * w + 1))),
                         static_cast<int>(std::lround(sum.y / (2 * w + 1))));
   }
-  return smooth;
+  return beside_stroke(smooth, corridor, grey, lo, hi, r, width);
 }
 
 } // namespace
@@ -171,7 +217,7 @@ LegSlits leg_slits(const cv::Mat& mask, const Skeleton& s, const BodyPlan& plan,
     }
     if (line.size() < 2) continue;
     const int width = std::clamp(static_cast<int>(std::lround(0.08 * r_part)), 2, 6);
-    if (!picture.empty()) line = along_strokes(mask, picture, line, r_part);
+    if (!picture.empty()) line = along_strokes(mask, picture, line, r_part, width);
     cv::polylines(out.mask, line, false, cv::Scalar(255), width, cv::LINE_8);
     const auto id = [&](int i) { return s.nodes[static_cast<size_t>(i)].id; };
     out.stems.push_back({id(top), id(part), id(a[a.size() - 2 - shared]), id(b[b.size() - 2 - shared])});

@@ -21,13 +21,16 @@ namespace {
 // covers the far one there.
 // At each point the stroke's far edge is the first light pixel along the normal; the slit's near edge goes
 // there. Nothing moves on a flat silhouette (no stroke) or where no far edge lies within a third of the
-// leg's thickness.
+// leg's half-thickness r.
 std::vector<cv::Point> beside_stroke(const std::vector<cv::Point>& path, const cv::Mat& corridor, const cv::Mat& grey,
                                      double lo, double hi, double r, int width) {
   if (hi - lo < 48 || path.size() < 3) return path;
-  const auto light = [&](const cv::Point2d& q) {
-    const cv::Point c(static_cast<int>(std::lround(q.x)), static_cast<int>(std::lround(q.y)));
-    return c.x >= 0 && c.y >= 0 && c.x < grey.cols && c.y < grey.rows && grey.at<uchar>(c) > lo + 0.5 * (hi - lo);
+  const auto pixel = [](const cv::Point2d& q) {
+    return cv::Point(static_cast<int>(std::lround(q.x)), static_cast<int>(std::lround(q.y)));
+  };
+  const auto value = [&](const cv::Mat& m, const cv::Point2d& q) { // -1 off the picture
+    const cv::Point c = pixel(q);
+    return c.x >= 0 && c.y >= 0 && c.x < m.cols && c.y < m.rows ? static_cast<int>(m.at<uchar>(c)) : -1;
   };
   const int reach = std::max(2, static_cast<int>(std::lround(r / 3)));
   std::vector<cv::Point2d> normal(path.size());
@@ -37,26 +40,21 @@ std::vector<cv::Point> beside_stroke(const std::vector<cv::Point>& path, const c
     normal[i] = len > 0 ? cv::Point2d(-d.y / len, d.x / len) : cv::Point2d(0, 0);
   }
   // Which way the normal points to the far side: the way the corridor ends sooner.
-  const auto in_corridor = [&](const cv::Point2d& q) {
-    const cv::Point c(static_cast<int>(std::lround(q.x)), static_cast<int>(std::lround(q.y)));
-    return c.x >= 0 && c.y >= 0 && c.x < corridor.cols && c.y < corridor.rows && corridor.at<uchar>(c) != 0;
-  };
   double vote = 0;
   for (size_t i = 0; i < path.size(); ++i)
     for (const int sign : {1, -1})
-      for (int t = 1; t <= 2 * r && in_corridor(cv::Point2d(path[i]) + sign * t * normal[i]); ++t) vote -= sign;
+      for (int t = 1; t <= 2 * r && value(corridor, cv::Point2d(path[i]) + sign * t * normal[i]) > 0; ++t) vote -= sign;
   if (vote == 0) return path;
   const double far = vote > 0 ? 1 : -1;
   std::vector<double> offset(path.size(), -1);
   for (size_t i = 0; i < path.size(); ++i)
     for (int t = 1; t <= reach && offset[i] < 0; ++t)
-      if (light(cv::Point2d(path[i]) + far * t * normal[i])) offset[i] = t;
+      if (value(grey, cv::Point2d(path[i]) + far * t * normal[i]) > lo + 0.5 * (hi - lo)) offset[i] = t;
   std::vector<cv::Point> out = path;
   for (size_t i = 1; i < path.size(); ++i) { // the notch end stays
     if (offset[i] < 0) continue;
     const cv::Point2d q = cv::Point2d(path[i]) + far * (offset[i] + 0.5 * width) * normal[i];
-    const cv::Point c(static_cast<int>(std::lround(q.x)), static_cast<int>(std::lround(q.y)));
-    if (c.x >= 0 && c.y >= 0 && c.x < corridor.cols && c.y < corridor.rows && corridor.at<uchar>(c)) out[i] = c;
+    if (value(corridor, q) > 0) out[i] = pixel(q);
   }
   return out;
 }

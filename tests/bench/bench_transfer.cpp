@@ -1,6 +1,7 @@
 // The cached deformation solve per frame, on one core, against refactorising every frame: regular meshes of
 // 10k, 100k and 1M triangles, per-face target rotations that change every frame, three soft constraints.
-// Goals: the cached frame at least 15 times faster than refactorising at 10k; 100k in 8 ms or less.
+// Goals: the cached frame at least 15 times faster than refactorising at 10k; 100k in 8 ms or less
+// (frame_ms: the median of 10 frames).
 //   bench_transfer
 // Then the whole Retargeter::frame on a real target mesh of 2k, 10k and 100k triangles.
 #include "retarget2d/image/read_image.h"
@@ -9,11 +10,12 @@
 #include "retarget2d/transfer/retargeter.h"
 #include "retarget2d/transfer/target_from_image.h"
 
-#include <string>
-
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 using namespace retarget2d;
 using Clock = std::chrono::steady_clock;
@@ -64,12 +66,13 @@ int main() {
     const int frames = 10;
     Eigen::MatrixX4d G;
     Eigen::MatrixX2d P;
-    double cached = 0, refactor = 0, check = 0;
+    double refactor = 0, check = 0;
+    std::vector<double> cached;
     for (int t = 0; t < frames; ++t) {
       frame(t, G, P); // the gradients are the transfer stage's work, not the solve's
       t0 = Clock::now();
       check += deformation_solve(s, G, P)(0, 0);
-      cached += seconds(t0);
+      cached.push_back(seconds(t0));
     }
     const int baseline = n < 500 ? frames : 2; // refactorising 1M triangles is slow: two frames tell
     for (int t = 0; t < baseline; ++t) {
@@ -78,7 +81,9 @@ int main() {
       check += deformation_transfer(V0, F, G, pinned, P, 1e-3)(0, 0);
       refactor += seconds(t0);
     }
-    const double per = 1000 * cached / frames, base = 1000 * refactor / baseline;
+    // The median frame: on a shared machine a few frames slowed by other work move the mean by a third.
+    std::sort(cached.begin(), cached.end());
+    const double per = 1000 * cached[cached.size() / 2], base = 1000 * refactor / baseline;
     const char* goal = F.rows() < 20000 ? "ratio >= 15" : F.rows() < 200000 ? "frame <= 8 ms" : "measured";
     std::printf("%10ld %12.3f %12.2f %14.2f %8.1f   %s\n", static_cast<long>(F.rows()), factor, per, base, base / per,
                 goal);

@@ -38,10 +38,9 @@ Retargeter retargeter(const Pair& p, const RetargetOptions& options = {}) {
 } // namespace
 
 // The method's own check: the reference's motion onto its own drawing (meshed anew from the picture)
-// follows the reference frames. Measured (transfer_table): 0.78 to 1.39 % of the height on the project's
-// motions (horse and cat 0.78 to 1.15 %); the goal is 1 %, met by the walks of the horse, the camel
-// and the cat: the rest sits in the legs, where the drawing's single-layer mesh carries what the
-// reference's cut-free legs do not, and at the knees the two skeletons place a few percent apart.
+// follows the reference frames. Measured (transfer_table): 0.68 to 1.10 % of the height on the project's
+// motions (horse and cat 0.68 to 1.02 %); the goal is 1 %, met by the four walks and the cat's
+// gallop. Carrying the reference's own gradients is what brought the walks and the cat under it.
 TEST(Retargeter, SelfTransferFollowsTheReferenceFrames) {
   for (const char* animal : {"horse", "cat"})
     for (const char* gait : {"walk", "gallop"}) {
@@ -49,10 +48,15 @@ TEST(Retargeter, SelfTransferFollowsTheReferenceFrames) {
       const Retargeter rt = retargeter(p);
       const Sequence truth = test::sequence_of(p.truth);
       const test::TransferScore s = test::score_transfer(rt, &truth);
-      std::printf("  %s %s onto itself: error %.2f %% of the height, IoU %.3f (standing still %.3f), %d flipped\n",
-                  animal, gait, 100 * s.error, s.iou, s.static_iou, s.flipped);
+      RetargetOptions bones_only;
+      bones_only.carry_gradients = 0;
+      const test::TransferScore b = test::score_transfer(retargeter(p, bones_only), &truth);
+      std::printf("  %s %s onto itself: error %.2f %% of the height (%.2f %% by the bones' rotations alone), IoU "
+                  "%.3f (standing still %.3f), %d flipped\n",
+                  animal, gait, 100 * s.error, 100 * b.error, s.iou, s.static_iou, s.flipped);
       EXPECT_EQ(s.flipped, 0);
-      EXPECT_LT(s.error, 0.015) << animal << " " << gait;
+      EXPECT_LT(s.error, 0.012) << animal << " " << gait;
+      EXPECT_LT(s.error, b.error) << animal << " " << gait;
       EXPECT_GT(s.iou, s.static_iou + 0.1) << animal << " " << gait;
       EXPECT_GT(s.feet_phase, 0.9);
     }

@@ -133,6 +133,10 @@ Retargeter::Retargeter(Sequence reference, Mesh target, Skeleton target_skeleton
   const Eigen::MatrixX3i& RF = RF_;
   const auto members = part_vertices(RF, joints_.parts, RV.rows());
   for (const auto& frame : reference_.frames) part_motion_.push_back(part_motions(RV, members, frame));
+  {
+    const Eigen::MatrixX4d inverses = edge_matrix_inverses(RV, RF);
+    for (const auto& frame : reference_.frames) ref_gradients_.push_back(deformation_gradients(inverses, RF, frame));
+  }
   mesh_to_matrices(target_, V0_, F_);
   inverses_ = edge_matrix_inverses(V0_, F_);
   area_ = signed_areas(V0_, F_).cwiseAbs();
@@ -435,10 +439,35 @@ void Retargeter::rematch() {
   face_bone_ = near.bone;
   for (Eigen::Index f = 0; f < F_.rows(); ++f)
     if (face_bone_(f) < 0 || oriented_(face_bone_(f), 0) < 0) face_bone_(f) = bone_order_.front();
+  // Where on the reference a target triangle lies: on its bone's chord's path, as far along the chain as
+  // the triangle is along its bone's chain, and as far across, in the paths' half-thicknesses. False when
+  // its bone has no chord.
+  std::vector<Polyline> paths;
+  for (const auto& [a, d] : chord_list) paths.push_back(chord_path(R, gr, a, d));
+  const auto carried = [&](Eigen::Index f, Eigen::Vector2d& out) {
+    const int b = near.bone(f);
+    if (b < 0) return false;
+    const int c = bone_chord_[static_cast<size_t>(b)];
+    if (c < 0) return false;
+    // Arc length from the chain's start (the bone's path runs from its `from` node, which may be its child).
+    const bool forward = gt.index.at(T.bones[static_cast<size_t>(b)].from) == oriented_(b, 0);
+    const double along = forward ? near.along(f) : length_of(b) - near.along(f);
+    const double s =
+        (chain_before[static_cast<size_t>(b)] + along) / std::max(chain_length[static_cast<size_t>(b)], 1e-9);
+    Eigen::Vector2d q, tangent;
+    double r;
+    paths[static_cast<size_t>(c)].at(s * paths[static_cast<size_t>(c)].length(), q, tangent, r);
+    const double across = (forward ? 1.0 : -1.0) * near.across(f) * sigma;
+    out = q + across * r * Eigen::Vector2d(tangent.y(), -tangent.x());
+    return true;
+  };
+  face_reference_.setConstant(F_.rows(), -1);
+  if (options_.carry_gradients > 0)
+    for (Eigen::Index f = 0; f < F_.rows(); ++f) {
+      Eigen::Vector2d p;
+      if (carried(f, p)) face_reference_(f) = ref_faces.locate(p).face;
+    }
   if (options_.carry_parts) {
-    std::vector<Polyline> paths;
-    for (const auto& [a, d] : chord_list) paths.push_back(chord_path(R, gr, a, d));
-
     // Each reference part's chord: among the chords whose path crosses it, the one whose turns agree best
     // with the part's own rigid motion over the frames the mesh follows.
     const int parts = joints_.parts.size() ? joints_.parts.maxCoeff() + 1 : 0;
@@ -483,21 +512,10 @@ void Retargeter::rematch() {
       chord_parent[c] = p >= 0 ? bone_chord_[static_cast<size_t>(p)] : -1;
     }
     for (Eigen::Index f = 0; f < F_.rows(); ++f) {
-      const int b = near.bone(f);
-      if (b < 0) continue;
-      const int c = bone_chord_[static_cast<size_t>(b)];
-      if (c < 0) continue;
-      // Arc length from the chain's start (the bone's path runs from its `from` node, which may be its child).
-      const bool forward = gt.index.at(T.bones[static_cast<size_t>(b)].from) == oriented_(b, 0);
-      const double along = forward ? near.along(f) : length_of(b) - near.along(f);
-      const double s =
-          (chain_before[static_cast<size_t>(b)] + along) / std::max(chain_length[static_cast<size_t>(b)], 1e-9);
-      Eigen::Vector2d q, tangent;
-      double r;
-      paths[static_cast<size_t>(c)].at(s * paths[static_cast<size_t>(c)].length(), q, tangent, r);
-      const double across = (forward ? 1.0 : -1.0) * near.across(f) * sigma;
-      const Eigen::Vector2d carried = q + across * r * Eigen::Vector2d(tangent.y(), -tangent.x());
-      const int landed = part_chord[static_cast<size_t>(joints_.parts(ref_faces.locate(carried).face))];
+      Eigen::Vector2d carried_to;
+      if (!carried(f, carried_to)) continue;
+      const int c = bone_chord_[static_cast<size_t>(near.bone(f))];
+      const int landed = part_chord[static_cast<size_t>(joints_.parts(ref_faces.locate(carried_to).face))];
       if (landed < 0 || landed == c ||
           (chord_parent[static_cast<size_t>(landed)] != c && chord_parent[static_cast<size_t>(c)] != landed))
         continue;
@@ -657,6 +675,7 @@ RetargetFrame Retargeter::frame(int t) const {
     }
   };
   chain({});
+  const std::vector<double> copied = theta; // the rotation copy's turns, before foot placement bends them
   if (options_.transfer == Transfer::Feet && !legs_.empty()) {
     // Foot placement: each foot goes where its reference foot is relative to the hip (or withers), in the
     // torso's frame, the path scaled by the ratio of the legs' lengths; the leg's bones reach it by cyclic
@@ -698,7 +717,24 @@ RetargetFrame Retargeter::frame(int t) const {
   Eigen::MatrixX4d bones(static_cast<Eigen::Index>(nb), 4);
   for (size_t k = 0; k < nb; ++k)
     bones.row(static_cast<Eigen::Index>(k)) << M[k](0, 0), M[k](0, 1), M[k](1, 0), M[k](1, 1);
-  const Eigen::MatrixX4d G = blend_ * bones;
+  Eigen::MatrixX4d G = blend_ * bones;
+  if (options_.carry_gradients > 0) {
+    // The reference's gradient D at each triangle's place, in the target's orientation: Q D Q^T (Q maps the
+    // reference's directions onto the target's), turned further as far as foot placement turned the
+    // triangle's bone away from the copy. Not where the reference's triangle is crushed to a fifth of its
+    // area or turned over (a frame the 2D mesh cannot follow there).
+    const double w = options_.carry_gradients;
+    const Eigen::MatrixX4d& D = ref_gradients_[ft];
+    for (Eigen::Index f = 0; f < F_.rows(); ++f) {
+      const int r = face_reference_(f);
+      if (r < 0) continue;
+      const Eigen::Matrix2d Dr = (Eigen::Matrix2d() << D(r, 0), D(r, 1), D(r, 2), D(r, 3)).finished();
+      if (Dr.determinant() <= 0.2) continue;
+      const size_t b = static_cast<size_t>(near_.bone(f));
+      const Eigen::Matrix2d Dt = rotation(theta[b] - copied[b]) * Q_ * Dr * Q_.transpose();
+      G.row(f) = (1 - w) * G.row(f) + w * Eigen::RowVector4d(Dt(0, 0), Dt(0, 1), Dt(1, 0), Dt(1, 1));
+    }
+  }
   Eigen::MatrixX2d P(constrained_.size(), 2);
   const Eigen::Matrix2d Rr = rotation(root_theta);
   for (Eigen::Index k = 0; k < root_vertices_.size(); ++k)

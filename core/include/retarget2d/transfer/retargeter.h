@@ -44,6 +44,15 @@ struct RetargetOptions {
   // 0.01 to 0.03 IoU against the nearest bone inside the shape, which already gives the leg tops inside the
   // body to their legs.
   bool carry_parts = false;
+  // How much of each target triangle's matrix is the reference's own deformation gradient at the
+  // corresponding place (through the triangle's matched chord: as far along it and as far across it, in
+  // half-thicknesses), turned into the target's orientation; the rest is its bones' rotation copy. Where
+  // the reference's parts meet, and where its near leg stretches over its body, its triangles shear and
+  // stretch in ways no bone's rotation says. Measured (transfer_table): 0.7 lowers the vertex error on 35
+  // of 36 rows, the other level (the gallops by 0.11 to 0.25 % of the height, self-transfer by 0.06 to
+  // 0.24 %) and turns fewer triangles over on the MPEG-7 silhouettes; 0.85 and up turned 2 over on Sumner's
+  // camel; 0 turns it off.
+  double carry_gradients = 0.7;
   // Rotations: every bone turns as its matched reference bone. Feet: the legs instead reach, by inverse
   // kinematics on their own bones, where the matched reference feet are relative to the hip or withers
   // (in the torso's frame, the path scaled by the ratio of leg lengths); the rest as Rotations.
@@ -145,6 +154,7 @@ private:
   Sequence reference_;
   MotionJoints joints_;
   std::vector<std::vector<Rigid2>> part_motion_; // per frame, per reference part
+  std::vector<Eigen::MatrixX4d> ref_gradients_;  // per frame, #RF by 4 the reference's deformation gradients
   Mesh target_;
   Eigen::MatrixX2d V0_;
   Eigen::MatrixX3i F_;
@@ -170,6 +180,7 @@ private:
   };
   std::vector<Leg> legs_;
   Eigen::VectorXi face_bone_;
+  Eigen::VectorXi face_reference_; // #F the reference face each target face corresponds to (-1: none), per match
   std::vector<int> draw_order_;
   int root_node_ = 0;
   Eigen::Vector2d root_target_ = Eigen::Vector2d::Zero(), root_reference_ = Eigen::Vector2d::Zero();

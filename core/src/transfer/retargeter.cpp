@@ -725,13 +725,14 @@ RetargetFrame Retargeter::frame(int t) const {
     // area or turned over (a frame the 2D mesh cannot follow there).
     const double w = options_.carry_gradients;
     const Eigen::MatrixX4d& D = ref_gradients_[ft];
+    std::vector<Eigen::Matrix2d> turn(nb); // per bone: foot placement's turn, then Q
+    for (size_t k = 0; k < nb; ++k) turn[k] = rotation(theta[k] - copied[k]) * Q_;
     for (Eigen::Index f = 0; f < F_.rows(); ++f) {
       const int r = face_reference_(f);
       if (r < 0) continue;
       const Eigen::Matrix2d Dr = (Eigen::Matrix2d() << D(r, 0), D(r, 1), D(r, 2), D(r, 3)).finished();
       if (Dr.determinant() <= 0.2) continue;
-      const size_t b = static_cast<size_t>(near_.bone(f));
-      const Eigen::Matrix2d Dt = rotation(theta[b] - copied[b]) * Q_ * Dr * Q_.transpose();
+      const Eigen::Matrix2d Dt = turn[static_cast<size_t>(near_.bone(f))] * Dr * Q_.transpose();
       G.row(f) = (1 - w) * G.row(f) + w * Eigen::RowVector4d(Dt(0, 0), Dt(0, 1), Dt(1, 0), Dt(1, 1));
     }
   }

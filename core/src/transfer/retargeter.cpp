@@ -133,10 +133,7 @@ Retargeter::Retargeter(Sequence reference, Mesh target, Skeleton target_skeleton
   const Eigen::MatrixX3i& RF = RF_;
   const auto members = part_vertices(RF, joints_.parts, RV.rows());
   for (const auto& frame : reference_.frames) part_motion_.push_back(part_motions(RV, members, frame));
-  {
-    const Eigen::MatrixX4d inverses = edge_matrix_inverses(RV, RF);
-    for (const auto& frame : reference_.frames) ref_gradients_.push_back(deformation_gradients(inverses, RF, frame));
-  }
+  ref_inverses_ = edge_matrix_inverses(RV, RF);
   mesh_to_matrices(target_, V0_, F_);
   inverses_ = edge_matrix_inverses(V0_, F_);
   area_ = signed_areas(V0_, F_).cwiseAbs();
@@ -724,13 +721,18 @@ RetargetFrame Retargeter::frame(int t) const {
     // triangle's bone away from the copy. Not where the reference's triangle is crushed to a fifth of its
     // area or turned over (a frame the 2D mesh cannot follow there).
     const double w = options_.carry_gradients;
-    const Eigen::MatrixX4d& D = ref_gradients_[ft];
+    const Eigen::MatrixX2d& X = reference_.frames[ft];
     std::vector<Eigen::Matrix2d> turn(nb); // per bone: foot placement's turn, then Q
     for (size_t k = 0; k < nb; ++k) turn[k] = rotation(theta[k] - copied[k]) * Q_;
     for (Eigen::Index f = 0; f < F_.rows(); ++f) {
       const int r = face_reference_(f);
       if (r < 0) continue;
-      const Eigen::Matrix2d Dr = (Eigen::Matrix2d() << D(r, 0), D(r, 1), D(r, 2), D(r, 3)).finished();
+      // D = [x2 - x1, x3 - x1] O^-1 of the reference's face in this frame (deformation_gradients, one face).
+      Eigen::Matrix2d E, O;
+      E.col(0) = (X.row(RF_(r, 1)) - X.row(RF_(r, 0))).transpose();
+      E.col(1) = (X.row(RF_(r, 2)) - X.row(RF_(r, 0))).transpose();
+      O << ref_inverses_(r, 0), ref_inverses_(r, 1), ref_inverses_(r, 2), ref_inverses_(r, 3);
+      const Eigen::Matrix2d Dr = E * O;
       if (Dr.determinant() <= 0.2) continue;
       const Eigen::Matrix2d Dt = turn[static_cast<size_t>(near_.bone(f))] * Dr * Q_.transpose();
       G.row(f) = (1 - w) * G.row(f) + w * Eigen::RowVector4d(Dt(0, 0), Dt(0, 1), Dt(1, 0), Dt(1, 1));

@@ -154,7 +154,7 @@ private:
   Sequence reference_;
   MotionJoints joints_;
   std::vector<std::vector<Rigid2>> part_motion_; // per frame, per reference part
-  std::vector<Eigen::MatrixX4d> ref_gradients_;  // per frame, #RF by 4 the reference's deformation gradients
+  Eigen::MatrixX4d ref_inverses_;                // #RF by 4 the reference's base edge-matrix inverses
   Mesh target_;
   Eigen::MatrixX2d V0_;
   Eigen::MatrixX3i F_;

@@ -1,6 +1,7 @@
 #pragma once
 #include "retarget2d/skeleton/skeleton_from_mask.h"
 #include "retarget2d/synth/motion.h"
+#include "retarget2d/transfer/retargeter.h"
 
 #include <string>
 
@@ -61,6 +62,7 @@ struct RunArgs {
   std::string formats = "obj,png,mp4";
   int triangles = 2000;
   double root_scale = 0, eta = 0.5, gamma = 0.5;
+  double carry_gradients = RetargetOptions{}.carry_gradients;
   bool json = false;
 };
 int run_command(const RunArgs& args);

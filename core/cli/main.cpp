@@ -118,6 +118,12 @@ int main(int argc, char** argv) {
       ->default_val(run.root_scale)
       ->check(CLI::Range(0.0, 100.0));
   run_cmd
+      ->add_option("--carry-gradients", run.carry_gradients,
+                   "how much of each triangle's matrix is the reference's own deformation there (0: the bones' "
+                   "rotations only)")
+      ->default_val(run.carry_gradients)
+      ->check(CLI::Range(0.0, 1.0));
+  run_cmd
       ->add_option("--transfer", run.transfer,
                    "rotations (the paper's bone rotation copy) or feet (foot placement by inverse kinematics)")
       ->default_val(run.transfer)

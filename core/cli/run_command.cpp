@@ -60,6 +60,7 @@ int run_command(const RunArgs& args) {
   RetargetOptions options;
   options.beta = parse_beta(args.beta);
   options.root_scale = args.root_scale;
+  options.carry_gradients = args.carry_gradients;
   options.matcher = args.matcher;
   options.match.eta = args.eta, options.match.gamma = args.gamma;
   RunExport exports = parse_formats(args.formats);

@@ -61,9 +61,13 @@ TEST(CliRun, AskedFormatsOnlyAndTheOutdirReplacedWhole) {
   const std::string out = tmp.file("run");
   fs::create_directory(out);
   std::ofstream(out + "/stale.txt") << "old";
-  const auto r = test::run_cli("run --reference '" + data + "/motions/cat-walk' --target '" + data +
-                               "/characters/panther/image.png' -o " + out + "/ --formats obj --triangles 800");
+  const auto r =
+      test::run_cli("run --reference '" + data + "/motions/cat-walk' --target '" + data +
+                    "/characters/panther/image.png' -o " + out + "/ --formats obj --triangles 800 --carry-gradients 0");
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  nlohmann::json report;
+  std::ifstream(out + "/report.json") >> report;
+  EXPECT_EQ(report["carry_gradients"], 0.0);
   EXPECT_FALSE(fs::exists(out + "/stale.txt"));
   EXPECT_TRUE(fs::exists(out + "/mesh/frame_0024.obj"));
   EXPECT_FALSE(fs::exists(out + "/frames"));
@@ -85,6 +89,7 @@ TEST(CliRun, BadInputIsExitCodeTwoWithNoOutdir) {
   expect_refused(ref + camel + " --beta two", "--beta two: must be one, alpha or a positive number");
   expect_refused(ref + camel + " --beta -1", "--beta -1");
   expect_refused(ref + camel + " --formats obj,avi", "unknown format 'avi'");
+  expect_refused(ref + camel + " --carry-gradients 2", "--carry-gradients");
   std::ofstream(in.file("pairs.json")) << R"({"pairs": [{"reference": 9999, "target": 0}]})";
   expect_refused(ref + camel + " --pairs " + in.file("pairs.json"),
                  "pairs.json: pairs: the reference has no node 9999");

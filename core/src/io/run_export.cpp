@@ -180,6 +180,7 @@ RunReport write_run(const Retargeter& rt, const cv::Mat& texture, const std::str
         {"target", {{"nodes", rt.target_skeleton().nodes.size()}, {"bones", rt.target_skeleton().bones.size()}}}}},
       {"match", {{"pairs", rt.match().pairs.size()}, {"confidence", rt.match().confidence}}},
       {"root_scale", rt.root_scale()},
+      {"carry_gradients", rt.options().carry_gradients},
       {"flipped_triangles", report.flipped},
       {"per_frame", per_frame},
       {"timings", times}};

@@ -49,11 +49,11 @@ void deformation_precompute(const Eigen::MatrixX2d& V0, const Eigen::MatrixX3i& 
   for (Eigen::Index f = 0; f < nf; ++f) {
     const double w = std::sqrt(area(f)), a = inv(f, 0), b = inv(f, 1), c = inv(f, 2), d = inv(f, 3);
     if (a == 0 && b == 0 && c == 0 && d == 0) throw std::invalid_argument("deformation_precompute: a zero-area face");
-    s.coefficients.row(f) << -(a + c), a, c, -(b + d), b, d;
-    for (int r = 0; r < 2; ++r)
-      for (int k = 0; k < 3; ++k)
-        t.emplace_back(static_cast<int>(2 * f + r), F(f, k), w * s.coefficients(f, 3 * r + k));
-    s.coefficients.row(f) *= area(f); // the right-hand side's A^T sqrt(W) sqrt(W) g
+    const double row[6] = {-(a + c), a, c, -(b + d), b, d};
+    for (int i = 0; i < 6; ++i) {
+      t.emplace_back(static_cast<int>(2 * f + i / 3), F(f, i % 3), w * row[i]);
+      s.coefficients(f, i) = area(f) * row[i]; // the right-hand side's A^T sqrt(W) sqrt(W) g
+    }
   }
   Eigen::SparseMatrix<double> A(2 * nf, nv);
   A.setFromTriplets(t.begin(), t.end());

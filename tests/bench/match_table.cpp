@@ -23,6 +23,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -63,6 +64,24 @@ Side transformed(const Side& s, int k) {
         : k == 1 ? Eigen::Vector2d(h - 1 - p.y(), p.x())
                  : Eigen::Vector2d(w - 1 - p.x(), h - 1 - p.y());
   return side_of(mask, marks, cv::Mat());
+}
+
+// How far the skeleton of the transformed drawing is from the drawing's skeleton transformed (k as
+// transformed()): whether the graphs have the same node and bone counts, and the largest distance from a
+// node to the nearest node of the other, in % of the size. What the matcher's invariance rests on.
+std::pair<bool, double> skeleton_drift(const Side& one, const Side& other, int k) {
+  const int w = one.mask.cols, h = one.mask.rows;
+  const Skeleton &a = one.skeleton, &b = other.skeleton;
+  double worst = 0;
+  for (const auto& n : a.nodes) {
+    const Eigen::Vector2d p = k == 0   ? Eigen::Vector2d(w - 1 - n.x, n.y)
+                              : k == 1 ? Eigen::Vector2d(h - 1 - n.y, n.x)
+                                       : Eigen::Vector2d(w - 1 - n.x, h - 1 - n.y);
+    double nearest = INFINITY;
+    for (const auto& m : b.nodes) nearest = std::min(nearest, (Eigen::Vector2d(m.x, m.y) - p).norm());
+    worst = std::max(worst, nearest);
+  }
+  return {a.nodes.size() == b.nodes.size() && a.bones.size() == b.bones.size(), 100 * worst / one.size};
 }
 
 // Overlays of every default match, for RETARGET2D_ARTIFACTS.
@@ -223,7 +242,8 @@ int main(int argc, char** argv) {
   // 180 degrees, the skeletons found anew from the flipped or turned masks.
   {
     const size_t keep = ranked.size();
-    int right[3] = {0, 0, 0}, reach[3] = {0, 0, 0};
+    int right[3] = {0, 0, 0}, reach[3] = {0, 0, 0}, same_graph[3] = {0, 0, 0};
+    double drift[3] = {0, 0, 0};
     std::string short_of[3];
     for (const auto& [key, one] : sides)
       for (int k = 0; k < 3; ++k) {
@@ -231,12 +251,15 @@ int main(int argc, char** argv) {
         const auto [r, n] = score(match_skeletons(one.skeleton, other.skeleton), one, other);
         right[k] += r, reach[k] += n;
         if (r < n) short_of[k] += " " + key;
+        const auto [same, d] = skeleton_drift(one, other, k);
+        same_graph[k] += same, drift[k] = std::max(drift[k], d);
       }
     ranked.resize(keep);
     const char* name[3] = {"mirror", "turned 90", "turned 180"};
     for (int k = 0; k < 3; ++k)
-      std::printf("each public drawing onto itself %s: %d/%d (short:%s)\n", name[k], right[k], reach[k],
-                  short_of[k].c_str());
+      std::printf("each public drawing onto itself %s: %d/%d (short:%s); its skeleton found anew has the same node "
+                  "and bone counts on %d of %zu, a node up to %.1f %% of the size from the nearest of the other\n",
+                  name[k], right[k], reach[k], short_of[k].c_str(), same_graph[k], sides.size(), drift[k]);
   }
   if (const char* dir = std::getenv("RETARGET2D_ARTIFACTS")) {
     cv::imwrite(std::string(dir) + "/matches.png", contact_sheet(overlays, captions, 3, 700));

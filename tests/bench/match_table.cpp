@@ -51,18 +51,21 @@ Landmarks from_json(const nlohmann::json& v) {
   return l;
 }
 
+// A pixel of a w by h image, the image mirrored (k = 0) or turned clockwise by k quarter turns.
+Eigen::Vector2d transformed_point(const Eigen::Vector2d& p, int k, int w, int h) {
+  return k == 0   ? Eigen::Vector2d(w - 1 - p.x(), p.y())
+         : k == 1 ? Eigen::Vector2d(h - 1 - p.y(), p.x())
+                  : Eigen::Vector2d(w - 1 - p.x(), h - 1 - p.y());
+}
+
 // The drawing mirrored (k = 0) or turned clockwise by k quarter turns, its skeleton found anew.
 Side transformed(const Side& s, int k) {
-  const int w = s.mask.cols, h = s.mask.rows;
   cv::Mat mask;
   if (k == 0) cv::flip(s.mask, mask, 1);
   if (k == 1) cv::rotate(s.mask, mask, cv::ROTATE_90_CLOCKWISE);
   if (k == 2) cv::rotate(s.mask, mask, cv::ROTATE_180);
   Landmarks marks = s.marks;
-  for (auto& [kind, p] : marks.items)
-    p = k == 0   ? Eigen::Vector2d(w - 1 - p.x(), p.y())
-        : k == 1 ? Eigen::Vector2d(h - 1 - p.y(), p.x())
-                 : Eigen::Vector2d(w - 1 - p.x(), h - 1 - p.y());
+  for (auto& [kind, p] : marks.items) p = transformed_point(p, k, s.mask.cols, s.mask.rows);
   return side_of(mask, marks, cv::Mat());
 }
 
@@ -70,13 +73,10 @@ Side transformed(const Side& s, int k) {
 // transformed()): whether the graphs have the same node and bone counts, and the largest distance from a
 // node to the nearest node of the other, in % of the size. What the matcher's invariance rests on.
 std::pair<bool, double> skeleton_drift(const Side& one, const Side& other, int k) {
-  const int w = one.mask.cols, h = one.mask.rows;
   const Skeleton &a = one.skeleton, &b = other.skeleton;
   double worst = 0;
   for (const auto& n : a.nodes) {
-    const Eigen::Vector2d p = k == 0   ? Eigen::Vector2d(w - 1 - n.x, n.y)
-                              : k == 1 ? Eigen::Vector2d(h - 1 - n.y, n.x)
-                                       : Eigen::Vector2d(w - 1 - n.x, h - 1 - n.y);
+    const Eigen::Vector2d p = transformed_point({n.x, n.y}, k, one.mask.cols, one.mask.rows);
     double nearest = INFINITY;
     for (const auto& m : b.nodes) nearest = std::min(nearest, (Eigen::Vector2d(m.x, m.y) - p).norm());
     worst = std::max(worst, nearest);

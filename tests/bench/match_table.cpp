@@ -217,7 +217,7 @@ int main(int argc, char** argv) {
   auto side = [&](const std::string& key) -> const Side& {
     if (!sides.count(key)) {
       const Image im = read_image(path(key));
-      sides[key] = side_of(foreground_mask(im).mask, from_json(marks[key]), im.bgra);
+      sides[key] = side_of(foreground_mask(im).coverage, from_json(marks[key]), im.bgra);
     }
     return sides[key];
   };

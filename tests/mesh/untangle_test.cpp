@@ -79,3 +79,29 @@ TEST(Untangle, ThePrecomputedSplitGivesWhatTheOneOffGives) {
     EXPECT_EQ((a - b).norm(), 0) << "vertex " << v;
   }
 }
+
+TEST(Untangle, ATangleAtTheOutlineThatNoVertexAloneUndoesIsLaidOutAnew) {
+  const int n = 18;
+  Eigen::MatrixX2d V;
+  Eigen::MatrixX3i F;
+  test::grid_mesh(n, V, F);
+  // Thirty vertices by the outline (rows 0 to 4, columns 6 to 11) thrown up to two spacings: 22 triangles
+  // turned over, 2 of them where stepping any one vertex turns another over (the sweeps alone leave them).
+  const double d[5][6][2] = {
+      {{-0.405, -1.620}, {1.866, -0.560}, {-0.946, -1.138}, {-0.085, 1.043}, {0.367, -0.609}, {-1.694, -1.738}},
+      {{-0.191, 0.021}, {0.337, 1.810}, {1.812, 1.523}, {0.170, -1.840}, {-1.693, 1.187}, {-1.315, 0.757}},
+      {{-1.405, -0.715}, {-1.225, 0.147}, {0.234, -0.459}, {1.199, 1.829}, {-0.079, 1.065}, {-0.731, 0.975}},
+      {{1.927, 1.185}, {0.019, 0.295}, {-1.424, 0.324}, {0.556, 0.385}, {-1.655, -1.107}, {0.194, -1.843}},
+      {{-1.584, -1.636}, {-1.683, -1.277}, {1.551, -0.997}, {1.480, -1.854}, {0.287, -1.745}, {0.293, -1.479}}};
+  Eigen::MatrixX2d W = V;
+  for (int y = 0; y <= 4; ++y)
+    for (int x = 6; x <= 11; ++x) W.row(y * n + x) += Eigen::RowVector2d(d[y][x - 6][0], d[y][x - 6][1]);
+  ASSERT_EQ(turned(W, F), 22);
+  const Eigen::MatrixX2d before = W;
+  EXPECT_EQ(untangle(W, F, V), 0);
+  EXPECT_EQ(turned(W, F), 0);
+  for (int v = 0; v < V.rows(); ++v)
+    if (V(v, 1) > 9 || V(v, 0) < 1 || V(v, 0) > 16) { // five spacings from the tangle
+      EXPECT_EQ((W.row(v) - before.row(v)).norm(), 0) << "vertex " << v;
+    }
+}

@@ -29,6 +29,13 @@ cv::Mat alpha_mask(const cv::Mat& bgra) {
   return a > 127;
 }
 
+// What the program reads off a drawing with an alpha channel: the alpha as the foreground's coverage.
+cv::Mat coverage(const cv::Mat& bgra) {
+  cv::Mat a;
+  cv::extractChannel(bgra, a, 3);
+  return a;
+}
+
 // Ground-truth ends matched by E nodes: how many ends have an E within `tol`, and how many E nodes lie
 // within 2 tol of some end.
 struct EndScore {
@@ -79,7 +86,7 @@ TEST(SkeletonFromMask, EndNodesMeetTheCastsGroundTruthEnds) {
   for (const std::string& animal : animal_names())
     for (unsigned seed = 0; seed < 4; ++seed) {
       const DrawnCharacter c = draw_character(animal_anatomy(animal, seed), 800);
-      const Skeleton s = skeleton_from_mask(alpha_mask(c.image));
+      const Skeleton s = skeleton_from_mask(coverage(c.image));
       const EndScore r = score_ends(s, visible_ends(c), 0.05 * c.image.rows);
       (seed == 0 ? cast : seeds).add(r);
       if (seed == 0) std::cout << animal << ": " << counts(s) << ", ends " << r.found << "/" << r.ends << "\n";
@@ -99,7 +106,7 @@ TEST(SkeletonFromMask, EndNodesMeetTheCastsGroundTruthEnds) {
 // meet: every foot ends in an E node, and the skeleton is a tree.
 TEST(SkeletonFromMask, LimbsThatTouchKeepTheirOwnEnds) {
   const DrawnCharacter c = draw_character(animal_anatomy("cat", 11), 800);
-  const Skeleton s = skeleton_from_mask(alpha_mask(c.image));
+  const Skeleton s = skeleton_from_mask(coverage(c.image));
   std::vector<Eigen::Vector2d> feet = c.front_hooves;
   feet.insert(feet.end(), c.hind_hooves.begin(), c.hind_hooves.end());
   const double height = cv::boundingRect(alpha_mask(c.image)).height;
@@ -115,7 +122,7 @@ TEST(SkeletonFromMask, LegsComeOutAsBranchesWithAConnectionNodeAtTheKnee) {
   for (const std::string& animal : animal_names())
     for (unsigned seed = 0; seed < 4; ++seed) {
       const DrawnCharacter c = draw_character(animal_anatomy(animal, seed), 800);
-      const Skeleton s = skeleton_from_mask(alpha_mask(c.image));
+      const Skeleton s = skeleton_from_mask(coverage(c.image));
       std::vector<Eigen::Vector2d> feet = c.front_hooves;
       feet.insert(feet.end(), c.hind_hooves.begin(), c.hind_hooves.end());
       for (const auto& foot : feet) {
@@ -182,7 +189,7 @@ TEST(SkeletonFromMask, HalfAndDoubleResolutionGiveNearlyTheSameGraph) {
   for (const std::string& animal : animal_names()) {
     std::vector<Skeleton> s;
     for (const int width : {500, 1000, 2000})
-      s.push_back(skeleton_from_mask(alpha_mask(draw_character(animal_anatomy(animal), width).image)));
+      s.push_back(skeleton_from_mask(coverage(draw_character(animal_anatomy(animal), width).image)));
     auto count = [](const Skeleton& k, char l) {
       return std::count_if(k.nodes.begin(), k.nodes.end(), [&](const auto& n) { return n.label == l; });
     };
@@ -195,8 +202,8 @@ TEST(SkeletonFromMask, HalfAndDoubleResolutionGiveNearlyTheSameGraph) {
     stable += worst <= 1, same += worst == 0;
     EXPECT_LE(worst, 2) << animal;
   }
-  // Measured: all 8 within 1 node, 6 identical (the issue asks for all 8 identical; see the README).
-  EXPECT_GE(stable, 7) << "characters whose node counts differ by 1 or less across half, full and double size";
+  // Measured: all 8 within 1 node, 5 identical (the issue asks for all 8 identical; see the README).
+  EXPECT_GE(stable, 8) << "characters whose node counts differ by 1 or less across half, full and double size";
   EXPECT_GE(same, 5) << "characters with the same node counts at half, full and double size";
 }
 
@@ -207,7 +214,7 @@ TEST(SkeletonFromMask, AMeshGivesTheSkeletonOfItsImage) {
   mo.triangles = 2000;
   write_mesh(mesh_from_image(Image{c.image, true}, "camel", mo).mesh, tmp.file("camel.obj"));
   const FileSkeleton from_mesh = skeleton_from_file(tmp.file("camel.obj"));
-  const Skeleton from_image = skeleton_from_mask(alpha_mask(c.image));
+  const Skeleton from_image = skeleton_from_mask(coverage(c.image));
   const EndScore a = score_ends(from_mesh.skeleton, visible_ends(c), 0.05 * c.image.rows);
   const EndScore b = score_ends(from_image, visible_ends(c), 0.05 * c.image.rows);
   EXPECT_GE(a.found, b.found - 1) << counts(from_mesh.skeleton) << " vs " << counts(from_image);
@@ -261,8 +268,8 @@ TEST(SkeletonFromMask, RealDrawingsEndTheirLegsHeadAndTailInEndNodes) {
     cv::imwrite(std::string(dir) + "/skeletons-real.png", contact_sheet(overlays, captions, 6, 320));
   std::cout << "real drawings: ends found " << all.found << "/" << all.ends << ", heads " << heads << "/" << images
             << " (short:" << short_of << ")\n";
-  // Measured 131/137 ends within 8 % of the height, 24 of 24 heads (short: camel-2, camel-4, cattle-4, whose
-  // front hooves lie on the image border, and dog-4).
+  // Measured 131/137 ends within 8 % of the height, 23 of 24 heads (short: camel-2 and camel-4, whose front
+  // hooves lie on the image border, dog-3, whose muzzle has no branch, and dog-4).
   EXPECT_GE(all.recall(), 0.94);
   EXPECT_GE(heads, images - 2);
 }

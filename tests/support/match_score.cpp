@@ -28,7 +28,7 @@ Side drawn_side(const std::string& animal, unsigned seed) {
     l.items.push_back({"tail", c.tail_tip});
   for (const auto& p : c.front_hooves) l.items.push_back({"front", p});
   for (const auto& p : c.hind_hooves) l.items.push_back({"hind", p});
-  return side_of(mask > 127, l, c.image);
+  return side_of(mask, l, c.image); // the alpha: the drawing's coverage
 }
 
 std::pair<int, int> score_match(const SkeletonMatch& m, const Side& ref, const Side& tgt,

@@ -172,6 +172,15 @@ ForegroundMask foreground_mask(const Image& image, const MaskOptions& options) {
     throw InputError("no foreground large enough to mesh (the largest part has " +
                      std::to_string(static_cast<int>(out.area)) + " pixels)");
   out.touches_border = touches_border(out.mask);
+  out.coverage = out.mask.clone();
+  if (use_alpha) {
+    cv::Mat alpha, grown, shrunk;
+    cv::extractChannel(image.bgra, alpha, 3);
+    const cv::Mat square = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
+    cv::dilate(out.mask, grown, square);
+    cv::erode(out.mask, shrunk, square);
+    alpha.copyTo(out.coverage, grown & ~shrunk);
+  }
   return out;
 }
 

@@ -116,9 +116,12 @@ Eigen::MatrixX2d to_matrix(const std::vector<cv::Point2f>& pts) {
 // One attempt: trace and simplify; empty when the simplified loops are not simple.
 std::vector<Eigen::MatrixX2d> trace(const cv::Mat& mask, double tolerance) {
   std::vector<Eigen::MatrixX2d> loops;
-  for (const auto& dense : marching_squares(mask)) {
+  for (auto& dense : marching_squares(mask)) {
     std::vector<cv::Point2f> simplified;
-    cv::approxPolyDP(dense, simplified, tolerance, true);
+    if (tolerance > 0)
+      cv::approxPolyDP(dense, simplified, tolerance, true);
+    else
+      simplified = std::move(dense);
     if (simplified.size() < 3) continue;
     Eigen::MatrixX2d P = to_matrix(simplified);
     if (std::abs(signed_area(P)) >= 1.0) loops.push_back(std::move(P)); // else a sliver with no pixel inside
@@ -184,6 +187,10 @@ bool loops_are_simple(const std::vector<Eigen::MatrixX2d>& loops) {
 Outline outline_from_mask(const cv::Mat& mask, double tolerance) {
   cv::Mat m = mask;
   for (int attempt = 0; attempt < 2; ++attempt) {
+    if (tolerance <= 0) { // marching squares' loops are simple as they are
+      Outline out{trace(m, 0)};
+      if (!out.loops.empty()) return out;
+    }
     for (double tol = std::max(tolerance, kMinTolerance);; tol = std::max(kMinTolerance, 0.5 * tol)) {
       Outline out{trace(m, tol)};
       if (!out.loops.empty()) return out;

@@ -2,6 +2,8 @@
 
 #include "retarget2d/mesh/cotan_laplacian.h"
 
+#include <Eigen/Sparse>
+
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -90,6 +92,57 @@ int untangle_solve(const UntangleData& data, Eigen::MatrixX2d& V, int sweeps) {
       V.row(v) = to;
     }
     bad = turned();
+  }
+  // A tangle the vertices cannot undo one at a time (a crease where a leg swings into the belly, its rim
+  // crushed): the region around it is laid out anew with its rim held, each vertex at the mean of its
+  // neighbours (Tutte's layout: it folds nothing where the rim is not too bent), one ring wider while
+  // tangles are left, and kept only when fewer triangles turn over. Laid out along its rest edges turned
+  // by the rim's rotation instead, the crushed region overshot its rim: never fewer turned over.
+  for (int rings = 1; rings <= 12 && sweeps > 0 && !bad.empty(); ++rings) {
+    std::set<int> inner;
+    for (const Eigen::Index f : bad)
+      for (int k = 0; k < 3; ++k) inner.insert(F(f, k));
+    for (int r = 0; r < rings; ++r) {
+      std::set<int> grown = inner;
+      for (const int v : inner)
+        for (const Eigen::Index f : faces[static_cast<size_t>(v)])
+          for (int k = 0; k < 3; ++k) grown.insert(F(f, k));
+      inner.swap(grown);
+    }
+    const std::vector<int> ids(inner.begin(), inner.end());
+    std::vector<int> index(static_cast<size_t>(V.rows()), -1);
+    for (size_t i = 0; i < ids.size(); ++i) index[static_cast<size_t>(ids[i])] = static_cast<int>(i);
+    // The uniform Laplacian over the edges of the region's faces; its neighbours outside are held.
+    std::set<std::pair<int, int>> edges;
+    for (const int v : ids)
+      for (const Eigen::Index f : faces[static_cast<size_t>(v)])
+        for (int k = 0; k < 3; ++k) edges.insert(std::minmax(F(f, k), F(f, (k + 1) % 3)));
+    const Eigen::Index n = static_cast<Eigen::Index>(ids.size());
+    std::vector<Eigen::Triplet<double>> L;
+    Eigen::MatrixX2d held = Eigen::MatrixX2d::Zero(n, 2);
+    int rim = 0;
+    for (const auto& [p, q] : edges)
+      for (const auto& [i, j] : {std::make_pair(p, q), std::make_pair(q, p)}) {
+        const int row = index[static_cast<size_t>(i)];
+        if (row < 0) continue;
+        L.emplace_back(row, row, 1.0);
+        if (index[static_cast<size_t>(j)] >= 0)
+          L.emplace_back(row, index[static_cast<size_t>(j)], -1.0);
+        else
+          held.row(row) += V.row(j), ++rim;
+      }
+    if (rim < 3) break; // the whole mesh: nothing to hold it
+    Eigen::SparseMatrix<double> A(n, n);
+    A.setFromTriplets(L.begin(), L.end());
+    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
+    if (solver.info() != Eigen::Success) break;
+    const Eigen::MatrixX2d X = solver.solve(held), before = V;
+    for (Eigen::Index i = 0; i < n; ++i) V.row(ids[static_cast<size_t>(i)]) = X.row(i);
+    std::vector<Eigen::Index> now = turned();
+    if (now.size() < bad.size())
+      bad.swap(now);
+    else
+      V = before;
   }
   return static_cast<int>(bad.size());
 }

@@ -21,12 +21,14 @@ std::string extension(const std::string& path) {
   return ext;
 }
 
-// The character of an image: its picture and foreground.
-FileSkeleton character(const std::string& path) {
+// The character of an image: its picture and foreground (and, in `coverage`, the foreground's coverage).
+FileSkeleton character(const std::string& path, cv::Mat* coverage = nullptr) {
   FileSkeleton out;
   const Image image = read_image(path);
   try {
-    out.mask = foreground_mask(image).mask;
+    ForegroundMask fg = foreground_mask(image);
+    out.mask = fg.mask;
+    if (coverage) *coverage = fg.coverage;
   } catch (const InputError& e) {
     rethrow_with_file(path, e);
   }
@@ -62,9 +64,10 @@ FileSkeleton skeleton_from_file(const std::string& path, const SkeletonOptions& 
     out.picture.setTo(cv::Scalar(200, 200, 200, 255), out.mask);
     return out;
   }
-  FileSkeleton out = character(path);
+  cv::Mat coverage;
+  FileSkeleton out = character(path, &coverage);
   try {
-    out.skeleton = skeleton_from_mask(out.mask, options);
+    out.skeleton = skeleton_from_mask(coverage, options);
   } catch (const InputError& e) {
     rethrow_with_file(path, e);
   }

@@ -6,6 +6,7 @@
 #include "retarget2d/skeleton/medial_axis.h"
 #include "retarget2d/skeleton/node_labels.h"
 
+#include <Eigen/Geometry>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -18,21 +19,28 @@
 namespace retarget2d {
 namespace {
 
-// Samples a closed polygon every `h` along its length.
+// Samples a closed polygon evenly, about every `h` along its length, from the vertex farthest from its
+// centroid and with a step that divides the perimeter: the samples, and so the skeleton, do not depend on
+// where the traced loop happens to start or which way it runs (the same drawing mirrored or turned).
 Eigen::MatrixX2d resample(const Eigen::MatrixX2d& P, double h) {
-  std::vector<Eigen::RowVector2d> out;
   const Eigen::Index n = P.rows();
-  double carry = 0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const Eigen::RowVector2d a = P.row(i), b = P.row((i + 1) % n);
+  double perimeter = 0;
+  for (Eigen::Index i = 0; i < n; ++i) perimeter += (P.row((i + 1) % n) - P.row(i)).norm();
+  const Eigen::RowVector2d centre = P.colwise().mean();
+  Eigen::Index first = 0;
+  (P.rowwise() - centre).rowwise().squaredNorm().maxCoeff(&first);
+  const Eigen::Index count = std::max<Eigen::Index>(1, std::lround(perimeter / h));
+  const double step = perimeter / static_cast<double>(count);
+  Eigen::MatrixX2d S(count, 2);
+  Eigen::Index k = 0;
+  double t = 0; // arc length from `first` to the next sample, along the current edge
+  for (Eigen::Index e = 0; e < n && k < count; ++e) {
+    const Eigen::RowVector2d a = P.row((first + e) % n), b = P.row((first + e + 1) % n);
     const double len = (b - a).norm();
-    double t = carry;
-    for (; t < len; t += h) out.push_back(a + (b - a) * (t / len));
-    carry = t - len;
+    for (; t < len && k < count; t += step) S.row(k++) = a + (b - a) * (t / len);
+    t -= len;
   }
-  Eigen::MatrixX2d S(static_cast<Eigen::Index>(out.size()), 2);
-  for (size_t i = 0; i < out.size(); ++i) S.row(static_cast<Eigen::Index>(i)) = out[i];
-  return S;
+  return S.topRows(k);
 }
 
 // The skeleton while it is cleaned: nodes and bones that can die, merge and split.
@@ -185,35 +193,40 @@ double angle_between(double a, double b) {
   return d > 180 ? 360 - d : d;
 }
 
-// Merges junctions joined by a short straight line (method 2.2), until none is left.
+// Merges junctions joined by a short straight line (method 2.2), the shortest first (relative to the
+// smaller junction's radius), until none is left: each merge moves the merged node and so changes the
+// next, and an order by bone index was the order the medial axis was traced in, which a mirror image
+// reverses.
 void merge_duplicate_junctions(Graph& g, const SkeletonOptions& o) {
-  for (bool changed = true; changed;) {
-    changed = false;
-    // Duplicate junctions: a short, straight line between two junctions, leaving one at a and the
-    // other at a + 180 degrees.
+  for (;;) {
+    double shortest = INFINITY;
+    int best = -1;
     for (size_t i = 0; i < g.bones.size(); ++i) {
-      auto& b = g.bones[i];
+      const auto& b = g.bones[i];
       if (!b.alive || b.a == b.b || g.degree(b.a) < 3 || g.degree(b.b) < 3) continue;
       // Against the smaller of the two: merges must not cascade across a bulky body into one star.
-      const double len = Graph::length(b), r = std::max(g.nodes[b.a].r, g.nodes[b.b].r);
-      if (len >= o.merge * std::min(g.nodes[b.a].r, g.nodes[b.b].r)) continue;
-      const Eigen::Vector2d pa = g.nodes[b.a].p, pb = g.nodes[b.b].p;
-      const double out_a = angle_of(along(b.path, 0.5 * len) - pa);
-      std::vector<Eigen::Vector2d> back(b.path.rbegin(), b.path.rend());
-      const double out_b = angle_of(along(back, 0.5 * len) - pb);
+      const double len = Graph::length(b), rel = len / std::min(g.nodes[b.a].r, g.nodes[b.b].r);
+      if (rel >= o.merge || rel >= shortest) continue;
+      // Duplicate junctions: the line leaves one at a and the other at a + 180 degrees.
+      const double out_a = angle_of(along(b.path, 0.5 * len) - g.nodes[b.a].p);
+      const std::vector<Eigen::Vector2d> back(b.path.rbegin(), b.path.rend());
+      const double out_b = angle_of(along(back, 0.5 * len) - g.nodes[b.b].p);
       if (angle_between(out_a, out_b + 180) > 30) continue; // the line bends: two real junctions
-      const int keep = b.a, gone = b.b;
-      g.nodes[keep].p = 0.5 * (pa + pb), g.nodes[keep].r = r;
-      g.nodes[gone].alive = false, b.alive = false;
-      // Bones of either junction now start at the merged one: a short step onto their old paths.
-      for (auto& o2 : g.bones) {
-        if (!o2.alive) continue;
-        if (o2.a == gone || o2.a == keep) {
-          o2.a = keep, o2.path.insert(o2.path.begin(), g.nodes[keep].p), o2.r.insert(o2.r.begin(), r);
-        }
-        if (o2.b == gone || o2.b == keep) o2.b = keep, o2.path.push_back(g.nodes[keep].p), o2.r.push_back(r);
+      shortest = rel, best = static_cast<int>(i);
+    }
+    if (best < 0) return;
+    auto& b = g.bones[static_cast<size_t>(best)];
+    const int keep = b.a, gone = b.b;
+    const double r = std::max(g.nodes[keep].r, g.nodes[gone].r);
+    g.nodes[keep].p = 0.5 * (g.nodes[keep].p + g.nodes[gone].p), g.nodes[keep].r = r;
+    g.nodes[gone].alive = false, b.alive = false;
+    // Bones of either junction now start at the merged one: a short step onto their old paths.
+    for (auto& o2 : g.bones) {
+      if (!o2.alive) continue;
+      if (o2.a == gone || o2.a == keep) {
+        o2.a = keep, o2.path.insert(o2.path.begin(), g.nodes[keep].p), o2.r.insert(o2.r.begin(), r);
       }
-      changed = true;
+      if (o2.b == gone || o2.b == keep) o2.b = keep, o2.path.push_back(g.nodes[keep].p), o2.r.push_back(r);
     }
     g.dissolve_connections();
   }
@@ -356,35 +369,50 @@ void prune_spurs(Graph& g, const SkeletonOptions& o) {
 
 // Removes, least first, end branches whose discs cover less of the shape that no other bone's discs cover
 // than `keep` times the square of the junction's radius: bumps of a round rump or chest, found as several
-// corners, each of which the others make redundant. The raster is coarse; the measure is an area.
+// corners, each of which the others make redundant. The discs are drawn at the working resolution with
+// sub-pixel centres and radii: on a coarser raster the few pixels such a bump covers alone rounded one
+// way in the drawing and the other in its mirror image.
 void prune_by_area(Graph& g, const cv::Size& size, double keep) {
-  const double f = 0.25;
-  const cv::Size small(static_cast<int>(size.width * f) + 1, static_cast<int>(size.height * f) + 1);
+  constexpr int bits = 4; // sub-pixel precision of cv::circle
+  constexpr double unit = 1 << bits;
   for (;;) {
+    // Each bone's discs, drawn over the bounding box of its discs; how many bones cover each pixel.
+    std::vector<cv::Rect> box(g.bones.size());
     std::vector<cv::Mat> cover(g.bones.size());
-    cv::Mat count = cv::Mat::zeros(small, CV_8U);
+    cv::Mat count = cv::Mat::zeros(size, CV_8U);
     for (size_t i = 0; i < g.bones.size(); ++i) {
-      if (!g.bones[i].alive) continue;
-      cover[i] = cv::Mat::zeros(small, CV_8U);
       const auto& b = g.bones[i];
+      if (!b.alive) continue;
+      Eigen::AlignedBox2d extent;
+      for (size_t k = 0; k < b.path.size(); ++k) {
+        const Eigen::Vector2d r = Eigen::Vector2d::Constant(b.r[k]);
+        extent.extend(b.path[k] - r).extend(b.path[k] + r);
+      }
+      const Eigen::Vector2d lo = extent.min().array().floor(), hi = extent.max().array().ceil() + 1;
+      box[i] = cv::Rect(cv::Point(static_cast<int>(lo.x()), static_cast<int>(lo.y())),
+                        cv::Point(static_cast<int>(hi.x()), static_cast<int>(hi.y()))) &
+               cv::Rect(cv::Point(0, 0), size);
+      if (box[i].empty()) continue;
+      cover[i] = cv::Mat::zeros(box[i].size(), CV_8U);
       for (size_t k = 0; k < b.path.size(); ++k)
-        if (b.r[k] > 0)
-          cv::circle(cover[i], cv::Point(cvRound(b.path[k].x() * f), cvRound(b.path[k].y() * f)),
-                     std::max(1, cvRound(b.r[k] * f)), 1, cv::FILLED);
-      count += cover[i];
+        if (b.r[k] > 0) {
+          const Eigen::Vector2d c = (b.path[k] - Eigen::Vector2d(box[i].x, box[i].y)) * unit;
+          cv::circle(cover[i], cv::Point(cvRound(c.x()), cvRound(c.y())), cvRound(b.r[k] * unit), 1, cv::FILLED,
+                     cv::LINE_8, bits);
+        }
+      count(box[i]) += cover[i];
     }
-    const cv::Mat alone = count == 1;
     double least = keep;
     int worst = -1;
     for (size_t i = 0; i < g.bones.size(); ++i) {
       const auto& b = g.bones[i];
-      if (!b.alive || b.a == b.b) continue;
+      if (!b.alive || b.a == b.b || cover[i].empty()) continue;
       const int da = g.degree(b.a), db = g.degree(b.b);
       if ((da == 1) == (db == 1)) continue;
       const int junction = da == 1 ? b.b : b.a;
       if (g.degree(junction) < 3) continue;
       const double rj = g.nodes[junction].r;
-      const double unique = cv::countNonZero(cover[i] & alone) / (f * f) / (rj * rj);
+      const double unique = cv::countNonZero(cover[i] & (count(box[i]) == 1)) / (rj * rj);
       if (unique < least) least = unique, worst = static_cast<int>(i);
     }
     if (worst < 0) return;
@@ -500,8 +528,9 @@ void split_at_bends(Graph& g, double bend, double circle) {
 // Splits each end branch (a limb) where its thickness profile kinks: a straight leg still narrows at the
 // knee, from a tapering forearm to an even cannon. r(s) along the bone is fitted by two lines meeting at
 // the best breakpoint; when their slopes (dimensionless: r per unit of length) differ by more than
-// `kink`, or the branch is longer than `limb` times its median r (a limb has a knee even where it is
-// drawn straight and even), a connection node goes there. No cut inside a node's label circle.
+// `kink` on the tip's bone, or the bone is longer than `limb` times its median r (a limb has a knee even
+// where it is drawn straight and even), or its length in those and its kink in `kink`s add up to two, a
+// connection node goes there. No cut inside a node's label circle.
 void split_at_kinks(Graph& g, double kink, double limb, double circle) {
   // Every bone of an end chain (from a junction through connection nodes to an end), each oriented away
   // from the junction: the bend split may already have cut a limb at its fetlock or hock, leaving the
@@ -569,10 +598,14 @@ void split_at_kinks(Graph& g, double kink, double limb, double circle) {
     double s1 = 0, s2 = 0;
     const bool both = at > 0 && std::isfinite(fit(lo, at + 1, s1, true)) && std::isfinite(fit(at, m, s2, true));
     const double slopes = both ? std::abs(s1 - s2) : 0;
-    // Above a fetlock or hock only a long bone has a knee to find: a kink alone there is more often the
-    // thickness of a tail or a neck wavering.
-    const bool long_bone = arc.back() - arc[lo] > limb * median;
-    if (at == 0 || !(long_bone || (tip && slopes > kink))) continue;
+    // Above a fetlock or hock a kink alone is more often the thickness of a tail or a neck wavering: there
+    // a long bone has a knee however weak its kink, and a shorter one a kink the stronger the shorter it
+    // is, length (in `limb` medians) and kink (in `kink`s) adding up to two. Either test alone left the
+    // panther's upper foreleg, 0.96 to 1.1 `limb`s long with a kink of 1.1 to 1.4 `kink`s, with an elbow
+    // at some sizes of the drawing and not at others.
+    const double reach = (arc.back() - arc[lo]) / (limb * median);
+    const bool knee = reach > 1 || reach + slopes / kink > 2 || (tip && slopes > kink);
+    if (at == 0 || !knee) continue;
     g.bones[i].alive = false;
     const int c = static_cast<int>(g.nodes.size());
     g.nodes.push_back({b.path[at], b.r[at], true});
@@ -646,18 +679,31 @@ Skeleton skeleton_from_mask(const cv::Mat& input, const SkeletonOptions& o) {
     throw InputError("the shape is too small to have a skeleton (" + std::to_string(box.width) + " by " +
                      std::to_string(box.height) + " pixels)");
   // Work at one resolution whatever the drawing's: the character's longer side at o.resolution pixels,
-  // with a margin, so half and double size give the same skeleton.
+  // with a margin, so half and double size give the same skeleton. Each axis is scaled by the exact
+  // ratio of its pixel counts, so the sampling commutes with mirroring and quarter turns (a fixed factor
+  // rounded the far edge one way in a drawing and the other in its mirror image), and coverage is
+  // resampled as a fraction, in floating point, before it is cut at one half.
   const double scale = o.resolution / std::max(box.width, box.height);
   const int margin = 4;
+  double top = 0;
+  cv::minMaxLoc(input(box), nullptr, &top);
   cv::Mat crop, mask;
-  cv::copyMakeBorder(input(box) > 0, crop, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
-  cv::resize(crop, mask, cv::Size(), scale, scale, scale < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
-  cv::copyMakeBorder(mask > 127, mask, margin, margin, margin, margin, cv::BORDER_CONSTANT, 0);
-  // Working pixel w maps back to input pixel (w - margin) / scale - 1 + box corner.
-  const Eigen::Vector2d shift(box.x - 1 - margin / scale, box.y - 1 - margin / scale);
+  cv::copyMakeBorder(top >= 255 ? input(box) : cv::Mat(input(box) > 0), crop, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  const cv::Size working(std::max(1, static_cast<int>(std::lround(crop.cols * scale))),
+                         std::max(1, static_cast<int>(std::lround(crop.rows * scale))));
+  const Eigen::Vector2d sxy(static_cast<double>(working.width) / crop.cols,
+                            static_cast<double>(working.height) / crop.rows);
+  cv::Mat fraction;
+  crop.convertTo(fraction, CV_32F, 1.0 / 255);
+  cv::resize(fraction, fraction, working, 0, 0, scale < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+  cv::copyMakeBorder(fraction > 0.5f, mask, margin, margin, margin, margin, cv::BORDER_CONSTANT, 0);
+  // Working pixel w maps back to input pixel (w - margin) / sxy - 1 + box corner.
+  const Eigen::Vector2d shift(box.x - 1 - margin / sxy.x(), box.y - 1 - margin / sxy.y());
   const double size = o.resolution;
   cut_touching_limbs(mask, size);
-  const Outline outline = outline_from_mask(mask, 0.3);
+  // The traced loops unsimplified: a simplification's result depends on where the trace starts, which
+  // is not where it starts in the same drawing mirrored.
+  const Outline outline = outline_from_mask(mask, 0);
   const double h = o.spacing * size;
 
   // Boundary samples, each loop partitioned at its convex curve-evolution corners.
@@ -705,7 +751,7 @@ Skeleton skeleton_from_mask(const cv::Mat& input, const SkeletonOptions& o) {
   // Back to the input's pixels.
   Skeleton s;
   std::map<int, int> id;
-  auto back = [&](const Eigen::Vector2d& p) -> Eigen::Vector2d { return p / scale + shift; };
+  auto back = [&](const Eigen::Vector2d& p) -> Eigen::Vector2d { return p.cwiseQuotient(sxy) + shift; };
   for (size_t n = 0; n < g.nodes.size(); ++n)
     if (g.nodes[n].alive && g.degree(static_cast<int>(n)) > 0) {
       id[static_cast<int>(n)] = static_cast<int>(s.nodes.size());

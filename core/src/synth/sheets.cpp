@@ -23,7 +23,7 @@ cv::Mat cast_sheet(unsigned seeds, bool skeletons) {
       if (skeletons) {
         cv::Mat alpha;
         cv::extractChannel(image, alpha, 3);
-        images.push_back(skeleton_overlay(image, skeleton_from_mask(alpha > 127), 600));
+        images.push_back(skeleton_overlay(image, skeleton_from_mask(alpha), 600));
       } else {
         images.push_back(image);
       }

@@ -16,7 +16,7 @@ TargetCharacter target_from_image(const Image& image, const std::string& name, c
   TargetCharacter out;
   try {
     const ForegroundMask whole = foreground_mask(image);
-    const Skeleton first = skeleton_from_mask(whole.mask);
+    const Skeleton first = skeleton_from_mask(whole.coverage);
     LegSlits slits;
     if (o.slits) slits = leg_slits(whole.mask, first, body_plan(first), image.bgra);
     out.stems = slits.stems;

@@ -14,6 +14,10 @@ struct ForegroundMask {
   // region a drawing's strokes enclose (a line drawing on paper).
   enum class Source { Alpha, Colour, Strokes };
   cv::Mat mask; // height by width CV_8U, 255 on the character: its largest component, small holes filled
+  // The mask with the alpha channel's partial coverage along its outline (the pixels within one of the
+  // outline, on either side), where the source is Alpha: an antialiased edge places the outline to a
+  // fraction of a pixel (the skeleton's input). Otherwise the mask itself.
+  cv::Mat coverage;
   Source source = Source::Alpha;
   int holes_filled = 0; // holes under MaskOptions::fill_hole_fraction that were filled
   int holes_kept = 0;   // holes kept as real holes of the character

@@ -14,7 +14,8 @@ struct Outline {
 };
 
 // Traces the boundary of `mask` (CV_8U, nonzero inside; one 8-connected component, as foreground_mask makes)
-// and simplifies it by Douglas-Peucker with `tolerance` pixels. Where the simplified loops would touch or
+// and simplifies it by Douglas-Peucker with `tolerance` pixels (0: the traced loops as they are, through
+// the midpoints of the pixel edges). Where the simplified loops would touch or
 // cross (two legs a pixel apart), the tolerance is reduced until they do not; one-pixel spurs that no
 // tolerance separates are opened away. Throws InputError when no simple outline exists.
 Outline outline_from_mask(const cv::Mat& mask, double tolerance);

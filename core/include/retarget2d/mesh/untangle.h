@@ -11,11 +11,13 @@ namespace retarget2d {
 // fit of its neighbours' rest positions to their present ones, by whichever of 1, 3/4, 1/2, 1/4 and 1/8
 // of the way leaves the fewest of its triangles turned over, and of those its worst triangle least
 // crushed (or stays put); after two sweeps that leave some turned, their neighbours move too, to make
-// room. No other vertex moves.
+// room. A tangle the sweeps leave (stepping any one vertex turns another over) is laid out anew within
+// one to twelve rings of it, its rim held, each vertex at the mean of its neighbours (Tutte), kept only
+// where fewer triangles turn over. Vertices further away do not move.
 //   V       #V by 2 deformed positions, changed in place
 //   F       #F by 3 triangles (vertex indices)
 //   V0      #V by 2 rest positions: the orientations to keep
-//   sweeps  at most this many
+//   sweeps  at most this many (0: only count; the new layout follows only sweeps)
 // Returns the number of triangles still turned over (area of the other sign than at rest, or zero).
 int untangle(Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& V0, int sweeps = 16);
 

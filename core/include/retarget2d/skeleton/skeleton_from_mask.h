@@ -36,8 +36,9 @@ struct SkeletonOptions {
   double kink = 0.08;
   // A bone between a junction and an end (the end branch, or a bone above a connection node on it) longer
   // than this many times its median r (past where it leaves the body) gets a connection node at its best
-  // thickness breakpoint even when the kink is weak: a limb drawn straight and even still has a knee. 0
-  // turns it off.
+  // thickness breakpoint even when the kink is weak: a limb drawn straight and even still has a knee. A
+  // shorter one there earns it when its length in these and its kink in `kink`s add up to two. 0 turns it
+  // off.
   double limb = 6;
   // The label circle: this many r around a node (method 2.1).
   double circle = 1.5;
@@ -53,7 +54,10 @@ struct SkeletonOptions {
 // 2007), cleaned of bumps and duplicate junctions, end branches
 // run out to the outline, connection nodes where a branch bends, nodes labelled by the circle test.
 // Node radius and bone radius carry the local half-thickness.
-//   mask  CV_8U, nonzero on the character (one component, as foreground_mask makes)
+//   mask  CV_8U, 255 on the character and 0 off it (one component, as foreground_mask makes); values
+//         between are the partial coverage of outline pixels (ForegroundMask::coverage, an antialiased
+//         alpha), which places the outline to a fraction of a pixel. A mask that never reaches 255 counts
+//         every nonzero pixel as inside.
 // Throws InputError when the shape is too thin or small to have a skeleton.
 Skeleton skeleton_from_mask(const cv::Mat& mask, const SkeletonOptions& options = {});
 

@@ -116,7 +116,7 @@ TEST(MotionJoints, TheProjectsMotionsFindTheirBendingJoints) {
     bending += static_cast<int>(t.bending.size()), found += here;
   }
   std::cout << "bending joints found " << found << "/" << bending << "\n";
-  // Measured: 77/94. The near shoulder is nearly always missed: shoulder blade and upper arm move as one part.
+  // Measured: 80/94. The near shoulder is nearly always missed: shoulder blade and upper arm move as one part.
   EXPECT_GE(found, 0.8 * bending);
 }
 

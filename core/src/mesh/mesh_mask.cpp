@@ -4,11 +4,15 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace retarget2d {
 
-cv::Mat mesh_mask(const Mesh& mesh) {
+namespace {
+
+// The faces rasterised `fine` times finer than the mesh's pixels: CV_8U, 255 inside a face.
+cv::Mat raster(const Mesh& mesh, int fine) {
   Eigen::MatrixX2d V;
   Eigen::MatrixX3i F;
   mesh_to_matrices(mesh, V, F);
@@ -18,16 +22,31 @@ cv::Mat mesh_mask(const Mesh& mesh) {
     throw InputError("the mesh is not in image pixel coordinates (0 to 16384)");
   const int w = static_cast<int>(std::ceil(V.col(0).maxCoeff())) + 2,
             h = static_cast<int>(std::ceil(V.col(1).maxCoeff())) + 2;
-  cv::Mat mask(h, w, CV_8U, cv::Scalar(0));
+  cv::Mat mask(h * fine, w * fine, CV_8U, cv::Scalar(0));
   constexpr int kShift = 4; // sub-pixel vertex positions; pixel centres at +0.5
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
     cv::Point tri[3];
     for (int k = 0; k < 3; ++k)
-      tri[k] = cv::Point(static_cast<int>(std::lround((V(F(f, k), 0) - 0.5) * (1 << kShift))),
-                         static_cast<int>(std::lround((V(F(f, k), 1) - 0.5) * (1 << kShift))));
+      tri[k] = cv::Point(static_cast<int>(std::lround((V(F(f, k), 0) * fine - 0.5) * (1 << kShift))),
+                         static_cast<int>(std::lround((V(F(f, k), 1) * fine - 0.5) * (1 << kShift))));
     cv::fillConvexPoly(mask, tri, 3, cv::Scalar(255), cv::LINE_8, kShift);
   }
   return mask;
+}
+
+} // namespace
+
+cv::Mat mesh_mask(const Mesh& mesh) {
+  return raster(mesh, 1);
+}
+
+cv::Mat mesh_coverage(const Mesh& mesh) {
+  const cv::Mat one = raster(mesh, 1);
+  const int fine = std::clamp(4096 / std::max(one.cols, one.rows), 1, 4);
+  if (fine == 1) return one;
+  cv::Mat coverage;
+  cv::resize(raster(mesh, fine), coverage, one.size(), 0, 0, cv::INTER_AREA);
+  return coverage;
 }
 
 cv::Mat close_slits(const cv::Mat& mask, int width) {

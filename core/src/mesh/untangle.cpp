@@ -98,7 +98,7 @@ int untangle_solve(const UntangleData& data, Eigen::MatrixX2d& V, int sweeps) {
   // neighbours (Tutte's layout: it folds nothing where the rim is not too bent), one ring wider while
   // tangles are left, and kept only when fewer triangles turn over. Laid out along its rest edges turned
   // by the rim's rotation instead, the crushed region overshot its rim: never fewer turned over.
-  for (int rings = 1; rings <= 12 && sweeps > 0 && !bad.empty(); ++rings) {
+  for (int rings = 1; rings <= 4 && sweeps > 0 && !bad.empty(); ++rings) {
     std::set<int> inner;
     for (const Eigen::Index f : bad)
       for (int k = 0; k < 3; ++k) inner.insert(F(f, k));

@@ -35,7 +35,13 @@ MotionJoints motion_joints(const Sequence& sequence, const MotionJointsOptions& 
     const cv::Mat silhouette = mesh_mask(sequence.base);
     const cv::Rect box = cv::boundingRect(silhouette);
     const cv::Mat mask = close_slits(silhouette, static_cast<int>(0.01 * std::max(box.width, box.height)) + 1);
-    out.extracted = skeleton_from_mask(mask, o.skeleton);
+    // Read as a drawing's alpha is, by the faces' coverage of each pixel, the slits and the pixels beside
+    // them filled (a slit's own partial coverage would cut the leg off again). Measured against the
+    // mask alone: 80 instead of 77 of the 94 ground-truth joints, self-transfer 0.0 to 0.13 % lower.
+    cv::Mat coverage = mesh_coverage(sequence.base), near;
+    cv::dilate(mask & ~silhouette, near, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
+    coverage.setTo(255, near & mask);
+    out.extracted = skeleton_from_mask(coverage, o.skeleton);
   }
   out.corrected = corrected_skeleton(out.extracted, out.borders, o.reach);
   out.tracks = skeleton_tracks(sequence.base, out.parts, motions, out.borders, out.corrected);

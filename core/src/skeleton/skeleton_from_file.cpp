@@ -56,7 +56,7 @@ FileSkeleton skeleton_from_file(const std::string& path, const SkeletonOptions& 
     const Mesh mesh = read_mesh(path);
     try {
       out.mask = mesh_mask(mesh);
-      out.skeleton = skeleton_from_mask(out.mask, options);
+      out.skeleton = skeleton_from_mask(mesh_coverage(mesh), options);
     } catch (const InputError& e) {
       rethrow_with_file(path, e);
     }

@@ -10,6 +10,11 @@ namespace retarget2d {
 // mesh has coordinates below zero or over 16384 (it is not in image pixels).
 cv::Mat mesh_mask(const Mesh& mesh);
 
+// What fraction of each pixel of mesh_mask's raster the faces cover, times 255 (CV_8U): the faces drawn
+// at up to 4 times the resolution (the finer raster at most 4096 pixels a side) and averaged, as a
+// drawing's antialiased alpha is. Throws as mesh_mask.
+cv::Mat mesh_coverage(const Mesh& mesh);
+
 // `mask` with slits up to `width` pixels wide closed, where closing them encloses no new hole: a mesh whose
 // near legs are cut free of the body along their outline rasterises with such slits, and the medial axis
 // would go round them; a tail that nearly touches a leg keeps its gap.

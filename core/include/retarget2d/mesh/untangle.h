@@ -12,7 +12,7 @@ namespace retarget2d {
 // of the way leaves the fewest of its triangles turned over, and of those its worst triangle least
 // crushed (or stays put); after two sweeps that leave some turned, their neighbours move too, to make
 // room. A tangle the sweeps leave (stepping any one vertex turns another over) is laid out anew within
-// one to twelve rings of it, its rim held, each vertex at the mean of its neighbours (Tutte), kept only
+// one to four rings of it, its rim held, each vertex at the mean of its neighbours (Tutte), kept only
 // where fewer triangles turn over. Vertices further away do not move.
 //   V       #V by 2 deformed positions, changed in place
 //   F       #F by 3 triangles (vertex indices)

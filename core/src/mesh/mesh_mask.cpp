@@ -11,18 +11,10 @@ namespace retarget2d {
 
 namespace {
 
-// The faces rasterised `fine` times finer than the mesh's pixels: CV_8U, 255 inside a face.
-cv::Mat raster(const Mesh& mesh, int fine) {
-  Eigen::MatrixX2d V;
-  Eigen::MatrixX3i F;
-  mesh_to_matrices(mesh, V, F);
-  if (V.rows() == 0 || F.rows() == 0) throw InputError("the mesh is empty");
-  constexpr double kMaxSide = 16384;
-  if (V.minCoeff() < -1 || V.maxCoeff() > kMaxSide || !V.allFinite())
-    throw InputError("the mesh is not in image pixel coordinates (0 to 16384)");
-  const int w = static_cast<int>(std::ceil(V.col(0).maxCoeff())) + 2,
-            h = static_cast<int>(std::ceil(V.col(1).maxCoeff())) + 2;
-  cv::Mat mask(h * fine, w * fine, CV_8U, cv::Scalar(0));
+// The faces of V, F rasterised `fine` times finer than mesh_mask's raster, of `size` (its own size):
+// CV_8U, 255 inside a face.
+cv::Mat raster(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, const cv::Size& size, int fine) {
+  cv::Mat mask(size.height * fine, size.width * fine, CV_8U, cv::Scalar(0));
   constexpr int kShift = 4; // sub-pixel vertex positions; pixel centres at +0.5
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
     cv::Point tri[3];
@@ -34,18 +26,33 @@ cv::Mat raster(const Mesh& mesh, int fine) {
   return mask;
 }
 
+// The mesh as matrices, checked to be in image pixels, and the raster size that holds it.
+cv::Size pixels(const Mesh& mesh, Eigen::MatrixX2d& V, Eigen::MatrixX3i& F) {
+  mesh_to_matrices(mesh, V, F);
+  if (V.rows() == 0 || F.rows() == 0) throw InputError("the mesh is empty");
+  constexpr double kMaxSide = 16384;
+  if (V.minCoeff() < -1 || V.maxCoeff() > kMaxSide || !V.allFinite())
+    throw InputError("the mesh is not in image pixel coordinates (0 to 16384)");
+  return {static_cast<int>(std::ceil(V.col(0).maxCoeff())) + 2, static_cast<int>(std::ceil(V.col(1).maxCoeff())) + 2};
+}
+
 } // namespace
 
 cv::Mat mesh_mask(const Mesh& mesh) {
-  return raster(mesh, 1);
+  Eigen::MatrixX2d V;
+  Eigen::MatrixX3i F;
+  const cv::Size size = pixels(mesh, V, F);
+  return raster(V, F, size, 1);
 }
 
 cv::Mat mesh_coverage(const Mesh& mesh) {
-  const cv::Mat one = raster(mesh, 1);
-  const int fine = std::clamp(4096 / std::max(one.cols, one.rows), 1, 4);
-  if (fine == 1) return one;
+  Eigen::MatrixX2d V;
+  Eigen::MatrixX3i F;
+  const cv::Size size = pixels(mesh, V, F);
+  const int fine = std::clamp(4096 / std::max(size.width, size.height), 1, 4);
+  if (fine == 1) return raster(V, F, size, 1);
   cv::Mat coverage;
-  cv::resize(raster(mesh, fine), coverage, one.size(), 0, 0, cv::INTER_AREA);
+  cv::resize(raster(V, F, size, fine), coverage, size, 0, 0, cv::INTER_AREA);
   return coverage;
 }
 

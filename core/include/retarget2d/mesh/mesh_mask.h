@@ -12,7 +12,8 @@ cv::Mat mesh_mask(const Mesh& mesh);
 
 // What fraction of each pixel of mesh_mask's raster the faces cover, times 255 (CV_8U): the faces drawn
 // at up to 4 times the resolution (the finer raster at most 4096 pixels a side) and averaged, as a
-// drawing's antialiased alpha is. Throws as mesh_mask.
+// drawing's antialiased alpha is (a face takes the fine pixels its edges pass through, so an edge reads up
+// to a quarter pixel further out; mesh_mask takes whole pixels so). Throws as mesh_mask.
 cv::Mat mesh_coverage(const Mesh& mesh);
 
 // `mask` with slits up to `width` pixels wide closed, where closing them encloses no new hole: a mesh whose

@@ -28,19 +28,27 @@ std::vector<int> curve_evolution(const Eigen::MatrixX2d& P, int vertices, double
     const double beta = std::abs(std::atan2(cross(a, b), a.dot(b)));
     return beta * l1 * l2 / (l1 + l2);
   };
-  using Entry = std::tuple<double, int, int>; // relevance, vertex, stamp when pushed
+  // Ties go to the vertex farther from the centroid, not to the lower index: the same outline mirrored
+  // runs the other way round, and its samples' relevances agree with the original's only to rounding, so
+  // both are compared on a grid of 2^-40 first.
+  const Eigen::RowVector2d centre = P.colwise().mean();
+  auto key = [](double x) { return std::round(std::ldexp(x, 40)); };
+  using Entry = std::tuple<double, double, int, int>; // relevance, -distance from the centre, vertex, stamp
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
-  for (int i = 0; i < n; ++i) heap.emplace(relevance(i), i, 0);
+  auto push = [&](int i, int stamp) {
+    heap.emplace(key(relevance(i)), -key((P.row(i) - centre).squaredNorm() / (perimeter * perimeter)), i, stamp);
+  };
+  for (int i = 0; i < n; ++i) push(i, 0);
   std::vector<bool> removed(n, false);
   for (int left = n; left > vertices && !heap.empty();) {
-    const auto [k, i, s] = heap.top();
+    const auto [k, far, i, s] = heap.top();
     heap.pop();
     if (removed[i] || s != stamp[i]) continue; // stale: its neighbours changed since
-    if (max_relevance > 0 && k > max_relevance) break;
+    if (max_relevance > 0 && std::ldexp(k, -40) > max_relevance) break;
     removed[i] = true, --left;
     const int a = prev[i], b = next[i];
     next[a] = b, prev[b] = a;
-    for (const int j : {a, b}) heap.emplace(relevance(j), j, ++stamp[j]);
+    for (const int j : {a, b}) push(j, ++stamp[j]);
   }
   std::vector<int> kept;
   for (int i = 0; i < n; ++i)

@@ -8,7 +8,8 @@ namespace retarget2d {
 //   K = beta * l1 * l2 / (l1 + l2)
 // (beta the turn angle at the vertex, l1 and l2 its two edges' lengths over the perimeter), so the
 // polygon keeps its most significant corners: animals' feet, muzzle, tail tip, ears. Relevance is
-// scale-free, so the same shape at any resolution evolves the same way.
+// scale-free, so the same shape at any resolution evolves the same way; ties go to the vertex farther from
+// the centroid, so the same shape mirrored or turned evolves the same way too.
 //   P         #P by 2 closed polygon (not repeating its first point)
 //   vertices   stop when this many remain (at least 3)
 //   relevance  or before removing a vertex more relevant than this (0: never)

@@ -3,6 +3,8 @@
 #include "support/test_support.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -51,6 +53,30 @@ TEST(ForegroundMask, SurvivesJpegNoise) {
                           {cv::IMWRITE_JPEG_QUALITY, 60}));
   const ForegroundMask m = foreground_mask(read_image(tmp.file("q.jpg")));
   EXPECT_GT(iou(m.mask, truth(400)), 0.98);
+}
+
+TEST(ForegroundMask, CoverageIsTheAlphaAlongTheOutlineAndTheMaskElsewhere) {
+  cv::Mat bgra(100, 120, CV_8UC4, cv::Scalar(255, 255, 255, 0));
+  cv::circle(bgra, {60, 50}, 30, cv::Scalar(90, 90, 90, 255), cv::FILLED, cv::LINE_AA); // an antialiased edge
+  cv::circle(bgra, {60, 50}, 4, cv::Scalar(90, 90, 90, 0), cv::FILLED);                 // an eye: a hole filled
+  bgra.at<cv::Vec4b>(5, 5) = cv::Vec4b(90, 90, 90, 200);                                // a speck off the body
+  const ForegroundMask m = foreground_mask(Image{bgra, true});
+  ASSERT_EQ(m.source, ForegroundMask::Source::Alpha);
+  cv::Mat alpha;
+  cv::extractChannel(bgra, alpha, 3);
+  int partial = 0;
+  for (int y = 0; y < bgra.rows; ++y)
+    for (int x = 0; x < bgra.cols; ++x) {
+      const uchar c = m.coverage.at<uchar>(y, x), a = alpha.at<uchar>(y, x), k = m.mask.at<uchar>(y, x);
+      const double r = std::hypot(x - 60, y - 50);
+      if (r < 28 || r > 32) {
+        EXPECT_EQ(c, k) << x << " " << y; // the filled eye inside, the speck and the background outside
+      } else {
+        EXPECT_EQ(c, a) << x << " " << y;
+        partial += c > 0 && c < 255;
+      }
+    }
+  EXPECT_GT(partial, 100); // the rim's partial coverage, which the mask rounds to 0 or 255
 }
 
 TEST(ForegroundMask, UsesMeaningfulAlphaAndIgnoresOpaqueAlpha) {

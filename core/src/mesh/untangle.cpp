@@ -54,17 +54,22 @@ int untangle_solve(const UntangleData& data, Eigen::MatrixX2d& V, int sweeps) {
     }
     return std::make_pair(count, least);
   };
+  // The vertices of the turned triangles, and a set grown by the vertices of the faces around it.
+  auto corners_of = [&](const std::vector<Eigen::Index>& turned_faces) {
+    std::set<int> out;
+    for (const Eigen::Index f : turned_faces)
+      for (int k = 0; k < 3; ++k) out.insert(F(f, k));
+    return out;
+  };
+  auto grown = [&](const std::set<int>& vertices) {
+    std::set<int> out = vertices;
+    for (const int v : vertices)
+      for (const Eigen::Index f : faces[static_cast<size_t>(v)])
+        for (int k = 0; k < 3; ++k) out.insert(F(f, k));
+    return out;
+  };
   for (int sweep = 0; sweep < sweeps && !bad.empty(); ++sweep) {
-    std::set<int> moving;
-    for (const Eigen::Index f : bad)
-      for (int k = 0; k < 3; ++k) moving.insert(F(f, k));
-    if (sweep >= 2) {
-      std::set<int> ring = moving;
-      for (const int v : moving)
-        for (const Eigen::Index f : faces[static_cast<size_t>(v)])
-          for (int k = 0; k < 3; ++k) ring.insert(F(f, k));
-      moving.swap(ring);
-    }
+    const std::set<int> moving = sweep >= 2 ? grown(corners_of(bad)) : corners_of(bad);
     for (const int v : moving) {
       std::set<int> next;
       for (const Eigen::Index f : faces[static_cast<size_t>(v)])
@@ -99,16 +104,8 @@ int untangle_solve(const UntangleData& data, Eigen::MatrixX2d& V, int sweeps) {
   // tangles are left, and kept only when fewer triangles turn over. Laid out along its rest edges turned
   // by the rim's rotation instead, the crushed region overshot its rim: never fewer turned over.
   for (int rings = 1; rings <= 4 && sweeps > 0 && !bad.empty(); ++rings) {
-    std::set<int> inner;
-    for (const Eigen::Index f : bad)
-      for (int k = 0; k < 3; ++k) inner.insert(F(f, k));
-    for (int r = 0; r < rings; ++r) {
-      std::set<int> grown = inner;
-      for (const int v : inner)
-        for (const Eigen::Index f : faces[static_cast<size_t>(v)])
-          for (int k = 0; k < 3; ++k) grown.insert(F(f, k));
-      inner.swap(grown);
-    }
+    std::set<int> inner = corners_of(bad);
+    for (int r = 0; r < rings; ++r) inner = grown(inner);
     const std::vector<int> ids(inner.begin(), inner.end());
     std::vector<int> index(static_cast<size_t>(V.rows()), -1);
     for (size_t i = 0; i < ids.size(); ++i) index[static_cast<size_t>(ids[i])] = static_cast<int>(i);

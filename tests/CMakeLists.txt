@@ -7,7 +7,8 @@ set(RETARGET2D_SHARED_DATA_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data")
 
 add_library(retarget2d_test_support STATIC support/test_support.cpp support/transfer_eval.cpp support/match_score.cpp)
 target_include_directories(retarget2d_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(retarget2d_test_support PUBLIC retarget2d::core GTest::gtest PRIVATE PkgConfig::GIF retarget2d_warnings)
+target_link_libraries(retarget2d_test_support PUBLIC retarget2d::core GTest::gtest
+  PRIVATE PkgConfig::GIF nlohmann_json::nlohmann_json retarget2d_warnings)
 target_compile_definitions(retarget2d_test_support PRIVATE
   RETARGET2D_SHARED_DATA_DEFAULT="${RETARGET2D_SHARED_DATA_DEFAULT}"
   RETARGET2D_CLI="$<TARGET_FILE:retarget2d>")

@@ -5,8 +5,6 @@
 // kind counts at most as often as both characters have it), with the match's confidence and the paper's
 // measure C. Also the project's six pairs (horse to camel, goat, deer; panther to cat, lion, wolf).
 //   match_table [DATA]
-#include "retarget2d/image/foreground_mask.h"
-#include "retarget2d/image/read_image.h"
 #include "retarget2d/matching/body_plan.h"
 #include "retarget2d/matching/match_skeletons.h"
 #include "retarget2d/matching/paper_matcher.h"
@@ -31,52 +29,19 @@
 
 using namespace retarget2d;
 using test::drawn_side;
-using test::Landmarks;
 using test::score_match;
 using test::Side;
-using test::side_of;
 
 namespace {
 
-Landmarks from_json(const nlohmann::json& v) {
-  Landmarks l;
-  auto point = [&](const nlohmann::json& j, const std::string& kind) {
-    if (j.is_array() && j.size() == 2 && j[0].is_number())
-      l.items.push_back({kind, {j[0].get<double>(), j[1].get<double>()}});
-  };
-  point(v["head_tip"], "head");
-  point(v["tail_tip"], "tail");
-  for (const auto& p : v["front_hooves"]) point(p, "front");
-  for (const auto& p : v["hind_hooves"]) point(p, "hind");
-  return l;
-}
-
-// A pixel of a w by h image, the image mirrored (k = 0) or turned clockwise by k quarter turns.
-Eigen::Vector2d transformed_point(const Eigen::Vector2d& p, int k, int w, int h) {
-  return k == 0   ? Eigen::Vector2d(w - 1 - p.x(), p.y())
-         : k == 1 ? Eigen::Vector2d(h - 1 - p.y(), p.x())
-                  : Eigen::Vector2d(w - 1 - p.x(), h - 1 - p.y());
-}
-
-// The drawing mirrored (k = 0) or turned clockwise by k quarter turns, its skeleton found anew.
-Side transformed(const Side& s, int k) {
-  cv::Mat mask;
-  if (k == 0) cv::flip(s.mask, mask, 1);
-  if (k == 1) cv::rotate(s.mask, mask, cv::ROTATE_90_CLOCKWISE);
-  if (k == 2) cv::rotate(s.mask, mask, cv::ROTATE_180);
-  Landmarks marks = s.marks;
-  for (auto& [kind, p] : marks.items) p = transformed_point(p, k, s.mask.cols, s.mask.rows);
-  return side_of(mask, marks, cv::Mat());
-}
-
 // How far the skeleton of the transformed drawing is from the drawing's skeleton transformed (k as
-// transformed()): whether the graphs have the same node and bone counts, and the largest distance from a
+// transformed_side()): whether the graphs have the same node and bone counts, and the largest distance from a
 // node to the nearest node of the other, in % of the size. What the matcher's invariance rests on.
 std::pair<bool, double> skeleton_drift(const Side& one, const Side& other, int k) {
   const Skeleton &a = one.skeleton, &b = other.skeleton;
   double worst = 0;
   for (const auto& n : a.nodes) {
-    const Eigen::Vector2d p = transformed_point({n.x, n.y}, k, one.mask.cols, one.mask.rows);
+    const Eigen::Vector2d p = test::transformed_point({n.x, n.y}, k, one.mask.cols, one.mask.rows);
     double nearest = INFINITY;
     for (const auto& m : b.nodes) nearest = std::min(nearest, (Eigen::Vector2d(m.x, m.y) - p).norm());
     worst = std::max(worst, nearest);
@@ -204,29 +169,15 @@ int main(int argc, char** argv) {
     return 0;
   }
   const std::string data = *found;
-  nlohmann::json marks, pairs;
-  std::ifstream(data + "/landmarks/landmarks.json") >> marks;
+  nlohmann::json pairs;
   std::ifstream(data + "/landmarks/pairs.json") >> pairs;
-  auto path = [&](const std::string& key) {
-    const std::string ds = key.substr(0, key.find('/')), rest = key.substr(key.find('/') + 1);
-    if (ds == "glid") return data + "/characters/glid/" + rest.substr(0, rest.find('/')) + "/image.png";
-    if (ds == "mpeg7") return data + "/silhouettes/mpeg7/" + rest;
-    return data + "/motion/sumner_gallop_2d/" + rest.substr(0, rest.find('/')) + "/image.png";
-  };
-  std::map<std::string, Side> sides;
-  auto side = [&](const std::string& key) -> const Side& {
-    if (!sides.count(key)) {
-      const Image im = read_image(path(key));
-      sides[key] = side_of(foreground_mask(im).coverage, from_json(marks[key]), im.bgra);
-    }
-    return sides[key];
-  };
+  const std::map<std::string, Side> sides = test::public_sides(data);
   Totals open;
   header("the public pairs of ../shared/data/landmarks (landmarks right, in %)");
   for (const auto& p : pairs) {
     const std::string a = p[0], b = p[1];
-    if (!marks.contains(a) || !marks.contains(b)) continue;
-    row(a, b, side(a), side(b), open);
+    if (!sides.count(a) || !sides.count(b)) continue;
+    row(a, b, sides.at(a), sides.at(b), open);
   }
   footer("public pairs", open);
   tips = {0, 0};
@@ -247,7 +198,7 @@ int main(int argc, char** argv) {
     std::string short_of[3];
     for (const auto& [key, one] : sides)
       for (int k = 0; k < 3; ++k) {
-        const Side other = transformed(one, k);
+        const Side other = test::transformed_side(one, k);
         const auto [r, n] = score(match_skeletons(one.skeleton, other.skeleton), one, other);
         right[k] += r, reach[k] += n;
         if (r < n) short_of[k] += " " + key;

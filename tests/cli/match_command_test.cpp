@@ -81,7 +81,7 @@ TEST(CliMatch, TheSharedAccuracyToolScoresThePublicPairsAsTheTableDoes) {
   int right = 0, total = 0;
   ASSERT_EQ(std::sscanf(last.c_str(), "%d/%d", &right, &total), 2) << last;
   std::cout << last << "\n";
-  // Measured 101/111 (0.910), as the table's default column; the goal is 90 %.
+  // Measured 105/111 (0.946), as the table's default column; the goal is 90 %.
   EXPECT_EQ(total, 111);
-  EXPECT_GE(right, 98);
+  EXPECT_GE(right, 100);
 }

@@ -6,6 +6,7 @@
 #include "retarget2d/synth/animals.h"
 #include "retarget2d/synth/character.h"
 #include "support/match_score.h"
+#include "support/test_support.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -195,45 +196,39 @@ TEST(MatchSkeletons, SkeletonsWithoutJunctionsStillGetABestEffortMatch) {
   EXPECT_FALSE(m.pairs.empty());
 }
 
-// The paper's six pairs on the project's characters, scored as ../shared/tools/match_accuracy.py scores:
-// the reference node nearest each landmark (head, tail, feet), within 8 % of the size, must be matched to
-// a target node whose nearest landmark is of the same kind, within 10 %.
+// The paper's six pairs on the project's characters, scored as ../shared/tools/match_accuracy.py scores.
 TEST(MatchSkeletons, ThePapersSixPairsOnTheProjectsCharacters) {
   int right = 0, total = 0;
   for (const auto& [a, b] : paper_pairs()) {
-    const DrawnCharacter ca = draw_character(animal_anatomy(a), 800), cb = draw_character(animal_anatomy(b), 800);
-    auto marks = [](const DrawnCharacter& c) {
-      std::vector<std::pair<std::string, Eigen::Vector2d>> m{{"head", c.head_tip}};
-      if (std::find(c.hidden.begin(), c.hidden.end(), "tail_tip") == c.hidden.end()) m.push_back({"tail", c.tail_tip});
-      for (const auto& p : c.front_hooves) m.push_back({"front", p});
-      for (const auto& p : c.hind_hooves) m.push_back({"hind", p});
-      return m;
-    };
-    const Skeleton sa = skeleton_of(a), sb = skeleton_of(b);
-    const SkeletonMatch m = match_skeletons(sa, sb);
-    std::map<int, int> partner;
-    for (const auto& p : m.pairs) partner[p.reference] = p.target;
-    const auto ma = marks(ca), mb = marks(cb);
-    int here = 0;
-    for (const auto& [kind, pt] : ma) {
-      const Skeleton::Node* best = &sa.nodes.front();
-      for (const auto& n : sa.nodes)
-        if ((Eigen::Vector2d(n.x, n.y) - pt).norm() < (Eigen::Vector2d(best->x, best->y) - pt).norm()) best = &n;
-      if ((Eigen::Vector2d(best->x, best->y) - pt).norm() > 0.08 * 800 || !partner.count(best->id)) continue;
-      const Skeleton::Node& q = node(sb, partner[best->id]);
-      const auto* near = &mb.front();
-      for (const auto& it : mb)
-        if ((it.second - Eigen::Vector2d(q.x, q.y)).norm() < (near->second - Eigen::Vector2d(q.x, q.y)).norm())
-          near = &it;
-      here += near->first == kind && (near->second - Eigen::Vector2d(q.x, q.y)).norm() <= 0.10 * 800;
-    }
-    std::cout << a << " to " << b << ": " << here << "/" << ma.size() << "\n";
-    right += here, total += static_cast<int>(ma.size());
+    const test::Side ra = test::drawn_side(a), tb = test::drawn_side(b);
+    const auto [r, n] = test::score_match(match_skeletons(ra.skeleton, tb.skeleton), ra, tb);
+    std::cout << a << " to " << b << ": " << r << "/" << n << "\n";
+    EXPECT_GE(r, 0.95 * n) << a << " to " << b; // the issue's goal on every pair
+    right += r, total += n;
   }
-  std::cout << "six pairs: " << right << "/" << total << "\n";
-  // Measured 36/36 here (800 pixel drawings) and in match_table (1000 pixels); the issue asks for 95 % on
-  // every pair.
-  EXPECT_GE(right, 0.9 * total);
+  std::cout << "six pairs: " << right << "/" << total << "\n"; // measured 36/36
+}
+
+// The issue's invariance: each public drawing matched to its own mirror image scores every landmark, and
+// to itself turned by 90 or 180 degrees at least 95 %, the skeletons found anew from the transformed
+// drawings (what the matcher's invariance rests on: a skeleton that transforms with the drawing).
+TEST(MatchSkeletons, EveryPublicDrawingMatchesItsMirrorImageAndItselfTurned) {
+  RETARGET2D_SHARED_DATA_OR_SKIP(data);
+  const char* name[3] = {"mirror", "turned 90", "turned 180"};
+  const std::map<std::string, test::Side> sides = test::public_sides(data);
+  for (int k = 0; k < 3; ++k) {
+    int right = 0, reach = 0;
+    std::string short_of;
+    for (const auto& [key, side] : sides) {
+      const test::Side other = test::transformed_side(side, k);
+      const auto [r, n] = test::score_match(match_skeletons(side.skeleton, other.skeleton), side, other);
+      right += r, reach += n;
+      if (r < n) short_of += " " + key;
+    }
+    std::cout << name[k] << ": " << right << "/" << reach << " (short:" << short_of << ")\n";
+    // Measured 137/137, 134/137 and 131/137 (the turns: the GLID deer, camel-1 at 180 degrees).
+    EXPECT_GE(right, (k == 0 ? 1.0 : 0.95) * reach) << name[k];
+  }
 }
 
 TEST(PaperMatcher, PairsAreOneToOneWithinALabelAndScoredFiveToOne) {

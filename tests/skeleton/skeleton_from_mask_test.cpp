@@ -9,6 +9,7 @@
 #include "retarget2d/synth/animals.h"
 #include "retarget2d/synth/character.h"
 #include "retarget2d/synth/sheets.h"
+#include "support/match_score.h"
 #include "support/test_support.h"
 
 #include <gtest/gtest.h>
@@ -275,11 +276,7 @@ TEST(SkeletonFromMask, RealDrawingsEndTheirLegsHeadAndTailInEndNodes) {
   std::vector<cv::Mat> overlays;
   std::vector<std::string> captions;
   for (const auto& [key, v] : landmarks.items()) {
-    std::string path = data + "/silhouettes/" + key;
-    if (key.rfind("glid/", 0) == 0) path = data + "/characters/" + key;
-    if (key.rfind("sumner2d/", 0) == 0)
-      path = data + "/motion/sumner_gallop_2d/" + key.substr(9, key.find("/base.png") - 9) + "/image.png";
-    const FileSkeleton f = skeleton_from_file(path);
+    const FileSkeleton f = skeleton_from_file(test::public_drawing(data, key));
     cv::Mat picture = f.picture;
     if (picture.channels() != 4) cv::cvtColor(picture, picture, cv::COLOR_BGR2BGRA);
     overlays.push_back(skeleton_overlay(picture, f.skeleton, 500)), captions.push_back(key);
@@ -305,8 +302,8 @@ TEST(SkeletonFromMask, RealDrawingsEndTheirLegsHeadAndTailInEndNodes) {
     cv::imwrite(std::string(dir) + "/skeletons-real.png", contact_sheet(overlays, captions, 6, 320));
   std::cout << "real drawings: ends found " << all.found << "/" << all.ends << ", heads " << heads << "/" << images
             << " (short:" << short_of << ")\n";
-  // Measured 131/137 ends within 8 % of the height, 23 of 24 heads (short: camel-2 and camel-4, whose front
-  // hooves lie on the image border, dog-3, whose muzzle has no branch, and dog-4).
+  // Measured 131/137 ends within 8 % of the height, 24 of 24 heads (short: camel-2 and camel-4, whose front
+  // hooves lie on the image border, camel-1's flat forefoot, dog-3's and dog-4's paws).
   EXPECT_GE(all.recall(), 0.94);
-  EXPECT_GE(heads, images - 2);
+  EXPECT_EQ(heads, images);
 }

@@ -1,21 +1,67 @@
 #include "support/match_score.h"
 
+#include "retarget2d/image/foreground_mask.h"
+#include "retarget2d/image/read_image.h"
 #include "retarget2d/skeleton/skeleton_from_mask.h"
 #include "retarget2d/synth/animals.h"
 #include "retarget2d/synth/character.h"
 
+#include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <map>
+#include <fstream>
 
 namespace retarget2d::test {
 
 Side side_of(const cv::Mat& mask, const Landmarks& marks, const cv::Mat& picture) {
   const cv::Rect box = cv::boundingRect(mask);
   return {skeleton_from_mask(mask), marks, static_cast<double>(std::max(box.width, box.height) - 1), picture, mask};
+}
+
+std::string public_drawing(const std::string& data, const std::string& key) {
+  const std::string set = key.substr(0, key.find('/')), rest = key.substr(key.find('/') + 1);
+  if (set == "glid") return data + "/characters/glid/" + rest;
+  if (set == "mpeg7") return data + "/silhouettes/mpeg7/" + rest;
+  return data + "/motion/sumner_gallop_2d/" + rest.substr(0, rest.find('/')) + "/image.png";
+}
+
+std::map<std::string, Side> public_sides(const std::string& data) {
+  nlohmann::json marks;
+  std::ifstream(data + "/landmarks/landmarks.json") >> marks;
+  std::map<std::string, Side> sides;
+  for (const auto& [key, v] : marks.items()) {
+    Landmarks l;
+    auto point = [&](const nlohmann::json& j, const std::string& kind) {
+      if (j.is_array() && j.size() == 2 && j[0].is_number())
+        l.items.push_back({kind, {j[0].get<double>(), j[1].get<double>()}});
+    };
+    point(v["head_tip"], "head");
+    point(v["tail_tip"], "tail");
+    for (const auto& p : v["front_hooves"]) point(p, "front");
+    for (const auto& p : v["hind_hooves"]) point(p, "hind");
+    const Image im = read_image(public_drawing(data, key));
+    sides[key] = side_of(foreground_mask(im).coverage, l, im.bgra);
+  }
+  return sides;
+}
+
+Eigen::Vector2d transformed_point(const Eigen::Vector2d& p, int k, int w, int h) {
+  return k == 0   ? Eigen::Vector2d(w - 1 - p.x(), p.y())
+         : k == 1 ? Eigen::Vector2d(h - 1 - p.y(), p.x())
+                  : Eigen::Vector2d(w - 1 - p.x(), h - 1 - p.y());
+}
+
+Side transformed_side(const Side& s, int k) {
+  cv::Mat mask, picture;
+  if (k == 0) cv::flip(s.mask, mask, 1), cv::flip(s.picture, picture, 1);
+  if (k == 1) cv::rotate(s.mask, mask, cv::ROTATE_90_CLOCKWISE), cv::rotate(s.picture, picture, cv::ROTATE_90_CLOCKWISE);
+  if (k == 2) cv::rotate(s.mask, mask, cv::ROTATE_180), cv::rotate(s.picture, picture, cv::ROTATE_180);
+  Landmarks marks = s.marks;
+  for (auto& [kind, p] : marks.items) p = transformed_point(p, k, s.mask.cols, s.mask.rows);
+  return side_of(mask, marks, picture);
 }
 
 Side drawn_side(const std::string& animal, unsigned seed) {

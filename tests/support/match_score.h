@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,6 +29,20 @@ struct Side {
 
 // The skeleton of `mask` (CV_8U, nonzero on the character) with its landmarks.
 Side side_of(const cv::Mat& mask, const Landmarks& marks, const cv::Mat& picture);
+
+// The file of a public drawing named by its key in ../shared/data/landmarks/landmarks.json
+// (glid/deer/image.png, mpeg7/dog-3.gif, sumner2d/horse/base.png: the rest pose's picture, image.png).
+std::string public_drawing(const std::string& data, const std::string& key);
+
+// Every drawing of the landmarks file by its key: its skeleton (of the drawing's coverage) and landmarks.
+std::map<std::string, Side> public_sides(const std::string& data);
+
+// A point of a w by h image with the image mirrored (k = 0) or turned clockwise by k quarter turns.
+Eigen::Vector2d transformed_point(const Eigen::Vector2d& p, int k, int w, int h);
+
+// The side mirrored (k = 0) or turned clockwise by k quarter turns: mask and landmarks transformed, the
+// skeleton found anew from the transformed mask.
+Side transformed_side(const Side& s, int k);
 
 // One of the project's animals drawn 1000 pixels wide with `seed` (0: the canonical character), with its
 // ground-truth tips as landmarks (a hidden tail left out).

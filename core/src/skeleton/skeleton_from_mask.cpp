@@ -310,8 +310,9 @@ void merge_tip_clusters(Graph& g, const cv::Mat& mask, double fork) {
       if (!one_tip) continue;
       // The apex: through the corners' middle (a hoof's sole, a round tail end), or at the one corner that
       // reaches clearly further past the junction's disc than any other (a paw's toe: the heel's corners
-      // reach only to the disc's rim, the toe a tip radius or more past it). Measured from a point up the
-      // limb instead, the heel of a hind paw slanting back won over its toe.
+      // reach only to the disc's rim, the toe a tip radius or more past it; a short muzzle out of a domed
+      // head, 0.42 to 0.47 r past the crown's corners, whose middle put the head's end on the crown).
+      // Measured from a point up the limb instead, the heel of a hind paw slanting back won over its toe.
       const Eigen::Vector2d j = g.nodes[n].p;
       const double r = g.nodes[n].r;
       Eigen::Vector2d mid = Eigen::Vector2d::Zero();
@@ -327,7 +328,7 @@ void merge_tip_clusters(Graph& g, const cv::Mat& mask, double fork) {
         g.bones[i].alive = false;
         g.nodes[g.bones[i].a == static_cast<int>(n) ? g.bones[i].b : g.bones[i].a].alive = false;
       }
-      if (first - second > 0.5 * r) mid = tip(toe);
+      if (first - second > 0.35 * r) mid = tip(toe);
       if ((mid - j).norm() <= 0) continue;
       const Eigen::Vector2d apex = run_to_outline(j, (mid - j).normalized(), mask);
       const int e = static_cast<int>(g.nodes.size());
@@ -494,18 +495,26 @@ void split_at_bends(Graph& g, double bend, double circle) {
     corners.push_back(b.path.size() - 1);
     std::vector<double> arc(b.path.size(), 0.0);
     for (size_t k = 1; k < b.path.size(); ++k) arc[k] = arc[k - 1] + (b.path[k] - b.path[k - 1]).norm();
-    std::vector<size_t> cuts;
-    double last = 0;
+    // Strongest bend first, each cut clear of the bone's ends and of the cuts already made: the same cuts
+    // whichever way the bone runs (walking it from one end cut the first bend past the end's circle, and
+    // the same drawing mirrored walked it from the other end).
     const double ra = circle * g.nodes[b.a].r, rb = circle * g.nodes[b.b].r;
+    std::vector<std::pair<double, size_t>> bends;
     for (size_t k = 1; k + 1 < corners.size(); ++k) {
       const Eigen::Vector2d in = b.path[corners[k]] - b.path[corners[k - 1]];
       const Eigen::Vector2d out = b.path[corners[k + 1]] - b.path[corners[k]];
-      const size_t c = corners[k];
-      const double own = circle * b.r[c];
-      if (angle_between(angle_of(in), angle_of(out)) > bend && arc[c] - last > std::max(ra, own) &&
-          arc.back() - arc[c] > std::max(rb, own))
-        cuts.push_back(c), last = arc[c];
+      const double turn = angle_between(angle_of(in), angle_of(out));
+      if (turn > bend) bends.emplace_back(-turn, corners[k]);
     }
+    std::sort(bends.begin(), bends.end());
+    std::vector<size_t> cuts;
+    for (const auto& [turn, c] : bends) {
+      const double own = circle * b.r[c];
+      bool clear = arc[c] > std::max(ra, own) && arc.back() - arc[c] > std::max(rb, own);
+      for (const size_t d : cuts) clear = clear && std::abs(arc[c] - arc[d]) > std::max(own, circle * b.r[d]);
+      if (clear) cuts.push_back(c);
+    }
+    std::sort(cuts.begin(), cuts.end());
     if (cuts.empty()) continue;
     g.bones[i].alive = false;
     int from = b.a;

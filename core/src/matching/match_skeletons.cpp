@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 namespace retarget2d {
 namespace {
@@ -104,16 +105,28 @@ SkeletonMatch match_skeletons(const Skeleton& reference, const Skeleton& target,
     for (double& x : at) x /= std::max(at.back(), 1e-12);
     return at;
   };
+  // The inner nodes of two chains paired junction to junction first, then closest first, within
+  // `tolerance` of normalised length and in order along both. From the tip down, the first node took the
+  // nearest free one: a fetlock took the only node of a leg that has no fetlock, its hock, and the hock was
+  // left to the junction.
   auto along_chains = [&](const std::vector<int>& x, const std::vector<int>& y, double tolerance) {
     const std::vector<double> px = positions(A, x), py = positions(B, y);
-    size_t from = 0;
-    for (size_t i = 1; i + 1 < x.size(); ++i) {
-      int best = -1;
-      for (size_t j = std::max<size_t>(1, from); j + 1 < y.size(); ++j)
-        if (!taken[static_cast<size_t>(y[j])] && std::abs(py[j] - px[i]) <= tolerance &&
-            (best < 0 || std::abs(py[j] - px[i]) < std::abs(py[static_cast<size_t>(best)] - px[i])))
-          best = static_cast<int>(j);
-      if (best >= 0 && add(x[i], y[static_cast<size_t>(best)])) from = static_cast<size_t>(best) + 1;
+    std::vector<std::tuple<bool, double, size_t, size_t>> close; // (not both junctions, distance, i, j)
+    for (size_t i = 1; i + 1 < x.size(); ++i)
+      for (size_t j = 1; j + 1 < y.size(); ++j)
+        if (std::abs(py[j] - px[i]) <= tolerance)
+          close.emplace_back(A.next[static_cast<size_t>(x[i])].size() < 3 || B.next[static_cast<size_t>(y[j])].size() < 3,
+                             std::abs(py[j] - px[i]), i, j);
+    std::sort(close.begin(), close.end());
+    std::vector<std::pair<size_t, size_t>> paired; // with the chains' nodes already paired to each other
+    for (size_t i = 0; i < x.size(); ++i)
+      for (size_t j = 0; j < y.size(); ++j)
+        if (partner[static_cast<size_t>(x[i])] == y[j]) paired.emplace_back(i, j);
+    for (const auto& [other, d, i, j] : close) {
+      if (taken[static_cast<size_t>(y[j])] || partner[static_cast<size_t>(x[i])] >= 0) continue;
+      bool in_order = true;
+      for (const auto& [a, b] : paired) in_order = in_order && (a < i) == (b < j);
+      if (in_order && add(x[i], y[j])) paired.emplace_back(i, j);
     }
   };
   const std::vector<std::pair<int, int>> tips = [&] {

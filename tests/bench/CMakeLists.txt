@@ -12,7 +12,7 @@ target_link_libraries(bench_motion PRIVATE retarget2d_test_support retarget2d_wa
 
 # Not a benchmark: the matching accuracy table (README), scored as ../shared/tools/match_accuracy.py does.
 add_executable(match_table match_table.cpp)
-target_link_libraries(match_table PRIVATE retarget2d_test_support nlohmann_json::nlohmann_json retarget2d_warnings)
+target_link_libraries(match_table PRIVATE retarget2d_test_support retarget2d_warnings)
 
 add_executable(bench_transfer bench_transfer.cpp)
 target_link_libraries(bench_transfer PRIVATE retarget2d_test_support retarget2d_warnings)

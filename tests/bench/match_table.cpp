@@ -16,15 +16,14 @@
 #include "support/match_score.h"
 #include "support/test_support.h"
 
-#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 
 using namespace retarget2d;
@@ -80,6 +79,29 @@ std::pair<int, int> plan_tips(const Side& side) {
     right += std::any_of(tips.begin(), tips.end(), [&](int n) { return near(n, p); }), ++total;
   }
   return {right, total};
+}
+
+// How the confidence ranks the landmarks' pairs in [begin, end): the chance that a right one's pair is more
+// confident than a wrong one's (0.5: no better than chance, 1: every wrong one below every right one), and
+// how many of the wrong ones lie below the median confidence.
+void rank_report(std::vector<std::pair<double, bool>>::const_iterator begin,
+                 std::vector<std::pair<double, bool>>::const_iterator end, const char* what) {
+  double above = 0, both = 0;
+  std::vector<double> all;
+  for (auto i = begin; i != end; ++i) {
+    all.push_back(i->first);
+    if (i->second)
+      for (auto j = begin; j != end; ++j)
+        if (!j->second) above += i->first > j->first ? 1 : i->first == j->first ? 0.5 : 0, ++both;
+  }
+  if (all.empty()) return;
+  std::nth_element(all.begin(), all.begin() + static_cast<long>(all.size() / 2), all.end());
+  const double median = all[all.size() / 2];
+  int wrong = 0, low = 0;
+  for (auto i = begin; i != end; ++i) wrong += !i->second, low += !i->second && i->first < median;
+  std::printf("confidence ranks right above wrong with probability %.2f (%zu landmarks, %s; %d of the %d wrong "
+              "below the median)\n",
+              both ? above / both : 0.0, all.size(), what, low, wrong);
 }
 
 double match_ms = 0;
@@ -169,16 +191,11 @@ int main(int argc, char** argv) {
     return 0;
   }
   const std::string data = *found;
-  nlohmann::json pairs;
-  std::ifstream(data + "/landmarks/pairs.json") >> pairs;
   const std::map<std::string, Side> sides = test::public_sides(data);
+  const size_t first_public = ranked.size();
   Totals open;
   header("the public pairs of ../shared/data/landmarks (landmarks right, in %)");
-  for (const auto& p : pairs) {
-    const std::string a = p[0], b = p[1];
-    if (!sides.count(a) || !sides.count(b)) continue;
-    row(a, b, sides.at(a), sides.at(b), open);
-  }
+  for (const auto& [a, b] : test::public_pairs(data)) row(a, b, sides.at(a), sides.at(b), open);
   footer("public pairs", open);
   tips = {0, 0};
   std::string missed;
@@ -216,14 +233,7 @@ int main(int argc, char** argv) {
     cv::imwrite(std::string(dir) + "/matches.png", contact_sheet(overlays, captions, 3, 700));
     std::printf("overlays: %s/matches.png\n", dir);
   }
-  // How the confidence ranks them: the chance that a right landmark's pair is more confident than a wrong
-  // one's (0.5: no better than chance, 1: every wrong one below every right one).
-  double above = 0, both = 0;
-  for (const auto& [c, r] : ranked)
-    if (r)
-      for (const auto& [d, w] : ranked)
-        if (!w) above += c > d ? 1 : c == d ? 0.5 : 0, ++both;
-  std::printf("confidence ranks right above wrong with probability %.2f (%zu landmarks, all pairs)\n",
-              both ? above / both : 0.0, ranked.size());
+  rank_report(ranked.begin(), ranked.end(), "all pairs");
+  rank_report(ranked.begin() + static_cast<long>(first_public), ranked.end(), "the public pairs");
   std::printf("matching: %.2f ms per pair of skeletons (mean of %d)\n", match_ms / std::max(1, matches), matches);
 }

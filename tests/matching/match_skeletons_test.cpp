@@ -231,6 +231,33 @@ TEST(MatchSkeletons, EveryPublicDrawingMatchesItsMirrorImageAndItselfTurned) {
   }
 }
 
+// The confidence: on the public pairs, the wrong matches are mostly the low-confidence ones.
+TEST(MatchSkeletons, OnThePublicPairsTheWrongMatchesAreMostlyTheLowConfidenceOnes) {
+  RETARGET2D_SHARED_DATA_OR_SKIP(data);
+  const std::map<std::string, test::Side> sides = test::public_sides(data);
+  std::vector<std::pair<double, bool>> ranked;
+  for (const auto& [a, b] : test::public_pairs(data))
+    test::score_match(match_skeletons(sides.at(a).skeleton, sides.at(b).skeleton), sides.at(a), sides.at(b), &ranked);
+  std::vector<double> all;
+  for (const auto& [c, right] : ranked) all.push_back(c);
+  ASSERT_FALSE(all.empty());
+  std::nth_element(all.begin(), all.begin() + static_cast<long>(all.size() / 2), all.end());
+  const double median = all[all.size() / 2];
+  int wrong = 0, low = 0;
+  double above = 0, both = 0;
+  for (const auto& [c, right] : ranked) {
+    wrong += !right, low += !right && c < median;
+    if (right)
+      for (const auto& [d, other] : ranked)
+        if (!other) above += c > d ? 1 : c == d ? 0.5 : 0, ++both;
+  }
+  std::cout << wrong << " wrong of " << ranked.size() << ", " << low << " below the median confidence; right above "
+            << "wrong with probability " << (both ? above / both : 0) << "\n";
+  // Measured: 6 wrong of 116, 5 below the median; probability 0.73 (match_table prints the same).
+  EXPECT_GT(2 * low, wrong);
+  EXPECT_GE(both ? above / both : 1.0, 0.65);
+}
+
 TEST(PaperMatcher, PairsAreOneToOneWithinALabelAndScoredFiveToOne) {
   const Skeleton a = skeleton_of("horse"), b = skeleton_of("deer");
   const SkeletonMatch m = match_skeletons_paper(a, b);

@@ -48,6 +48,16 @@ std::map<std::string, Side> public_sides(const std::string& data) {
   return sides;
 }
 
+std::vector<std::pair<std::string, std::string>> public_pairs(const std::string& data) {
+  nlohmann::json marks, pairs;
+  std::ifstream(data + "/landmarks/landmarks.json") >> marks;
+  std::ifstream(data + "/landmarks/pairs.json") >> pairs;
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& p : pairs)
+    if (marks.contains(p[0].get<std::string>()) && marks.contains(p[1].get<std::string>())) out.emplace_back(p[0], p[1]);
+  return out;
+}
+
 Eigen::Vector2d transformed_point(const Eigen::Vector2d& p, int k, int w, int h) {
   return k == 0   ? Eigen::Vector2d(w - 1 - p.x(), p.y())
          : k == 1 ? Eigen::Vector2d(h - 1 - p.y(), p.x())
@@ -105,9 +115,14 @@ std::pair<int, int> score_match(const SkeletonMatch& m, const Side& ref, const S
         near && near->first == kind && (near->second - Eigen::Vector2d(q.x, q.y)).norm() <= 0.10 * tgt.size;
     k.second += right;
     if (std::getenv("DEBUG"))
-      std::printf("  %s: ref node %d (%.0f %.0f) -> target (%.0f %.0f) nearest landmark %s: %s\n", kind.c_str(),
-                  best->id, best->x, best->y, q.x, q.y, near ? near->first.c_str() : "-", right ? "right" : "wrong");
-    if (ranked) ranked->emplace_back(confidence[best->id], right);
+      std::printf("  %s: ref node %d (%.0f %.0f) -> target (%.0f %.0f) nearest landmark %s: %s (confidence %.2f)\n",
+                  kind.c_str(), best->id, best->x, best->y, q.x, q.y, near ? near->first.c_str() : "-",
+                  right ? "right" : "wrong", confidence[best->id]);
+    // Only kinds the target has: a tail the target's landmarks leave out can be matched right and still
+    // lie nearest a foot landmark (the score leaves such kinds out too).
+    const bool scored = std::any_of(tgt.marks.items.begin(), tgt.marks.items.end(),
+                                    [&](const auto& it) { return it.first == kind; });
+    if (ranked && scored) ranked->emplace_back(confidence[best->id], right);
   }
   int right = 0, reach = 0;
   for (const auto& [kind, k] : kinds) {

@@ -37,6 +37,10 @@ std::string public_drawing(const std::string& data, const std::string& key);
 // Every drawing of the landmarks file by its key: its skeleton (of the drawing's coverage) and landmarks.
 std::map<std::string, Side> public_sides(const std::string& data);
 
+// The public pairs of ../shared/data/landmarks/pairs.json (reference key, target key), both in the
+// landmarks file.
+std::vector<std::pair<std::string, std::string>> public_pairs(const std::string& data);
+
 // A point of a w by h image with the image mirrored (k = 0) or turned clockwise by k quarter turns.
 Eigen::Vector2d transformed_point(const Eigen::Vector2d& p, int k, int w, int h);
 
@@ -51,7 +55,8 @@ Side drawn_side(const std::string& animal, unsigned seed = 0);
 // (right, reachable) landmarks, as match_accuracy.py's score(): the reference node nearest each landmark,
 // within 8 % of the reference's size, must be matched to a target node whose nearest target landmark is of
 // the same kind and within 10 % of the target's size; a kind counts at most as often as both sides have it.
-// `ranked`, when given, gets (the pair's confidence, right) for every landmark whose node is matched.
+// `ranked`, when given, gets (the pair's confidence, right) for every landmark whose node is matched and
+// whose kind the target's landmarks have.
 // DEBUG=1 in the environment prints every landmark's verdict.
 std::pair<int, int> score_match(const SkeletonMatch& m, const Side& ref, const Side& tgt,
                                 std::vector<std::pair<double, bool>>* ranked = nullptr);

@@ -229,7 +229,8 @@ TEST(SkeletonFromMask, AMirroredOrTurnedDrawingGetsItsSkeletonMirroredOrTurned) 
                                            : Eigen::Vector2d(w - n.x, h - n.y);
         const Skeleton::Node* near = nullptr;
         for (const auto& m : u.nodes)
-          if (!near || (Eigen::Vector2d(m.x, m.y) - p).norm() < (Eigen::Vector2d(near->x, near->y) - p).norm()) near = &m;
+          if (!near || (Eigen::Vector2d(m.x, m.y) - p).norm() < (Eigen::Vector2d(near->x, near->y) - p).norm())
+            near = &m;
         ASSERT_NE(near, nullptr);
         worst = std::max(worst, (Eigen::Vector2d(near->x, near->y) - p).norm() / std::max(w, h));
         labels = labels && near->label == n.label;

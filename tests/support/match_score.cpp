@@ -54,7 +54,8 @@ std::vector<std::pair<std::string, std::string>> public_pairs(const std::string&
   std::ifstream(data + "/landmarks/pairs.json") >> pairs;
   std::vector<std::pair<std::string, std::string>> out;
   for (const auto& p : pairs)
-    if (marks.contains(p[0].get<std::string>()) && marks.contains(p[1].get<std::string>())) out.emplace_back(p[0], p[1]);
+    if (marks.contains(p[0].get<std::string>()) && marks.contains(p[1].get<std::string>()))
+      out.emplace_back(p[0], p[1]);
   return out;
 }
 
@@ -66,9 +67,13 @@ Eigen::Vector2d transformed_point(const Eigen::Vector2d& p, int k, int w, int h)
 
 Side transformed_side(const Side& s, int k) {
   cv::Mat mask, picture;
-  if (k == 0) cv::flip(s.mask, mask, 1), cv::flip(s.picture, picture, 1);
-  if (k == 1) cv::rotate(s.mask, mask, cv::ROTATE_90_CLOCKWISE), cv::rotate(s.picture, picture, cv::ROTATE_90_CLOCKWISE);
-  if (k == 2) cv::rotate(s.mask, mask, cv::ROTATE_180), cv::rotate(s.picture, picture, cv::ROTATE_180);
+  const auto apply = [k](const cv::Mat& in, cv::Mat& out) {
+    if (in.empty()) return;
+    if (k == 0) cv::flip(in, out, 1);
+    if (k == 1) cv::rotate(in, out, cv::ROTATE_90_CLOCKWISE);
+    if (k == 2) cv::rotate(in, out, cv::ROTATE_180);
+  };
+  apply(s.mask, mask), apply(s.picture, picture);
   Landmarks marks = s.marks;
   for (auto& [kind, p] : marks.items) p = transformed_point(p, k, s.mask.cols, s.mask.rows);
   return side_of(mask, marks, picture);

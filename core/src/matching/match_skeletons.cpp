@@ -111,12 +111,12 @@ SkeletonMatch match_skeletons(const Skeleton& reference, const Skeleton& target,
   // left to the junction.
   auto along_chains = [&](const std::vector<int>& x, const std::vector<int>& y, double tolerance) {
     const std::vector<double> px = positions(A, x), py = positions(B, y);
+    const auto junction = [](const Tree& T, int n) { return T.next[static_cast<size_t>(n)].size() >= 3; };
     std::vector<std::tuple<bool, double, size_t, size_t>> close; // (not both junctions, distance, i, j)
     for (size_t i = 1; i + 1 < x.size(); ++i)
       for (size_t j = 1; j + 1 < y.size(); ++j)
         if (std::abs(py[j] - px[i]) <= tolerance)
-          close.emplace_back(A.next[static_cast<size_t>(x[i])].size() < 3 || B.next[static_cast<size_t>(y[j])].size() < 3,
-                             std::abs(py[j] - px[i]), i, j);
+          close.emplace_back(!junction(A, x[i]) || !junction(B, y[j]), std::abs(py[j] - px[i]), i, j);
     std::sort(close.begin(), close.end());
     std::vector<std::pair<size_t, size_t>> paired; // with the chains' nodes already paired to each other
     for (size_t i = 0; i < x.size(); ++i)

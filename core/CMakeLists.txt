@@ -57,6 +57,7 @@ add_library(retarget2d_core
   src/transfer/triangle_bones.cpp
   src/transfer/retargeter.cpp
   src/transfer/leg_slits.cpp
+  src/transfer/reference_joints.cpp
   src/transfer/target_from_image.cpp
 )
 add_library(retarget2d::core ALIAS retarget2d_core)

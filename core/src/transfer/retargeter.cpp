@@ -8,6 +8,7 @@
 #include "retarget2d/mesh/face_locator.h"
 #include "retarget2d/motion/deformation_gradients.h"
 #include "retarget2d/motion/motion_distance.h"
+#include "retarget2d/transfer/reference_joints.h"
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
@@ -166,6 +167,14 @@ Retargeter::Retargeter(Sequence reference, Mesh target, Skeleton target_skeleton
   root_scale_ = options_.root_scale > 0 ? options_.root_scale : std::sqrt(ta / ra);
   // What does not depend on the match: the skeleton the transfer moves (slit stems doubled), its nearest
   // bones inside the shape, the reference's faces for point lookups, the blend's neighbour averaging.
+  if (options_.reference_joints) {
+    const Skeleton& R = joints_.corrected.skeleton;
+    target_skeleton_ = with_reference_joints(target_skeleton_, R, joints_.corrected.joint,
+                                             options_.matcher == "paper"
+                                                 ? match_skeletons_paper(R, target_skeleton_, options_.match)
+                                                 : match_skeletons(R, target_skeleton_, options_.match),
+                                             stems_);
+  }
   transfer_skeleton_ = split_stems(target_skeleton_, stems_);
   near_ = triangle_bones(V0_, F_, transfer_skeleton_);
   ref_faces_ = std::make_unique<FaceLocator>(RV, RF);

@@ -53,6 +53,9 @@ struct RetargetOptions {
   // 0.24 %) and turns fewer triangles over on the MPEG-7 silhouettes; 0.85 and up turned 2 over on Sumner's
   // camel; 0 turns it off.
   double carry_gradients = 0.7;
+  // Give the target a connection node for each of the reference's motion joints it has no node for
+  // (with_reference_joints), at the same share of the way along the matched limb, from a first match.
+  bool reference_joints = true;
   // Rotations: every bone turns as its matched reference bone. Feet: the legs instead reach, by inverse
   // kinematics on their own bones, where the matched reference feet are relative to the hip or withers
   // (in the torso's frame, the path scaled by the ratio of leg lengths); the rest as Rotations.

@@ -81,27 +81,12 @@ std::pair<int, int> plan_tips(const Side& side) {
   return {right, total};
 }
 
-// How the confidence ranks the landmarks' pairs in [begin, end): the chance that a right one's pair is more
-// confident than a wrong one's (0.5: no better than chance, 1: every wrong one below every right one), and
-// how many of the wrong ones lie below the median confidence.
-void rank_report(std::vector<std::pair<double, bool>>::const_iterator begin,
-                 std::vector<std::pair<double, bool>>::const_iterator end, const char* what) {
-  double above = 0, both = 0;
-  std::vector<double> all;
-  for (auto i = begin; i != end; ++i) {
-    all.push_back(i->first);
-    if (i->second)
-      for (auto j = begin; j != end; ++j)
-        if (!j->second) above += i->first > j->first ? 1 : i->first == j->first ? 0.5 : 0, ++both;
-  }
-  if (all.empty()) return;
-  std::nth_element(all.begin(), all.begin() + static_cast<long>(all.size() / 2), all.end());
-  const double median = all[all.size() / 2];
-  int wrong = 0, low = 0;
-  for (auto i = begin; i != end; ++i) wrong += !i->second, low += !i->second && i->first < median;
-  std::printf("confidence ranks right above wrong with probability %.2f (%zu landmarks, %s; %d of the %d wrong "
+// How the confidence ranks the landmarks' pairs of `what`.
+void rank_report(const std::vector<std::pair<double, bool>>& ranked, const char* what) {
+  const test::ConfidenceRanking c = test::rank_confidence(ranked);
+  std::printf("confidence ranks right above wrong with probability %.2f (%d landmarks, %s; %d of the %d wrong "
               "below the median)\n",
-              both ? above / both : 0.0, all.size(), what, low, wrong);
+              c.probability, c.landmarks, what, c.below_median, c.wrong);
 }
 
 double match_ms = 0;
@@ -233,7 +218,7 @@ int main(int argc, char** argv) {
     cv::imwrite(std::string(dir) + "/matches.png", contact_sheet(overlays, captions, 3, 700));
     std::printf("overlays: %s/matches.png\n", dir);
   }
-  rank_report(ranked.begin(), ranked.end(), "all pairs");
-  rank_report(ranked.begin() + static_cast<long>(first_public), ranked.end(), "the public pairs");
+  rank_report(ranked, "all pairs");
+  rank_report({ranked.begin() + static_cast<long>(first_public), ranked.end()}, "the public pairs");
   std::printf("matching: %.2f ms per pair of skeletons (mean of %d)\n", match_ms / std::max(1, matches), matches);
 }

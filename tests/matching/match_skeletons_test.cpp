@@ -238,24 +238,13 @@ TEST(MatchSkeletons, OnThePublicPairsTheWrongMatchesAreMostlyTheLowConfidenceOne
   std::vector<std::pair<double, bool>> ranked;
   for (const auto& [a, b] : test::public_pairs(data))
     test::score_match(match_skeletons(sides.at(a).skeleton, sides.at(b).skeleton), sides.at(a), sides.at(b), &ranked);
-  std::vector<double> all;
-  for (const auto& [c, right] : ranked) all.push_back(c);
-  ASSERT_FALSE(all.empty());
-  std::nth_element(all.begin(), all.begin() + static_cast<long>(all.size() / 2), all.end());
-  const double median = all[all.size() / 2];
-  int wrong = 0, low = 0;
-  double above = 0, both = 0;
-  for (const auto& [c, right] : ranked) {
-    wrong += !right, low += !right && c < median;
-    if (right)
-      for (const auto& [d, other] : ranked)
-        if (!other) above += c > d ? 1 : c == d ? 0.5 : 0, ++both;
-  }
-  std::cout << wrong << " wrong of " << ranked.size() << ", " << low << " below the median confidence; right above "
-            << "wrong with probability " << (both ? above / both : 0) << "\n";
+  const test::ConfidenceRanking c = test::rank_confidence(ranked);
+  ASSERT_GT(c.landmarks, 0);
+  std::cout << c.wrong << " wrong of " << c.landmarks << ", " << c.below_median << " below the median confidence; "
+            << "right above wrong with probability " << c.probability << "\n";
   // Measured: 6 wrong of 116, 5 below the median; probability 0.73 (match_table prints the same).
-  EXPECT_GT(2 * low, wrong);
-  EXPECT_GE(both ? above / both : 1.0, 0.65);
+  EXPECT_GT(2 * c.below_median, c.wrong);
+  EXPECT_GE(c.probability, 0.65);
 }
 
 TEST(PaperMatcher, PairsAreOneToOneWithinALabelAndScoredFiveToOne) {

@@ -139,4 +139,22 @@ std::pair<int, int> score_match(const SkeletonMatch& m, const Side& ref, const S
   return {right, reach};
 }
 
+ConfidenceRanking rank_confidence(const std::vector<std::pair<double, bool>>& ranked) {
+  ConfidenceRanking out;
+  out.landmarks = static_cast<int>(ranked.size());
+  if (ranked.empty()) return out;
+  double above = 0, both = 0;
+  for (const auto& [c, right] : ranked)
+    if (right)
+      for (const auto& [d, other] : ranked)
+        if (!other) above += c > d ? 1 : c == d ? 0.5 : 0, ++both;
+  out.probability = both ? above / both : 1.0;
+  std::vector<double> all;
+  for (const auto& [c, right] : ranked) all.push_back(c);
+  std::nth_element(all.begin(), all.begin() + static_cast<long>(all.size() / 2), all.end());
+  const double median = all[all.size() / 2];
+  for (const auto& [c, right] : ranked) out.wrong += !right, out.below_median += !right && c < median;
+  return out;
+}
+
 } // namespace retarget2d::test

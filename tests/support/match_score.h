@@ -27,7 +27,7 @@ struct Side {
   cv::Mat mask;    // CV_8U, the skeleton's
 };
 
-// The skeleton of `mask` (CV_8U, nonzero on the character) with its landmarks.
+// The skeleton of `mask` (CV_8U, as skeleton_from_mask reads it: a drawing's coverage) with its landmarks.
 Side side_of(const cv::Mat& mask, const Landmarks& marks, const cv::Mat& picture);
 
 // The file of a public drawing named by its key in ../shared/data/landmarks/landmarks.json
@@ -60,5 +60,14 @@ Side drawn_side(const std::string& animal, unsigned seed = 0);
 // DEBUG=1 in the environment prints every landmark's verdict.
 std::pair<int, int> score_match(const SkeletonMatch& m, const Side& ref, const Side& tgt,
                                 std::vector<std::pair<double, bool>>* ranked = nullptr);
+
+// How a matcher's confidence ranks the landmarks' pairs (score_match's `ranked`): the chance that a right
+// one's pair is more confident than a wrong one's (0.5: no better than chance, 1: every wrong one below
+// every right one), and how many of the wrong ones lie below the median confidence.
+struct ConfidenceRanking {
+  double probability = 0;
+  int landmarks = 0, wrong = 0, below_median = 0;
+};
+ConfidenceRanking rank_confidence(const std::vector<std::pair<double, bool>>& ranked);
 
 } // namespace retarget2d::test

@@ -165,16 +165,12 @@ Retargeter::Retargeter(Sequence reference, Mesh target, Skeleton target_skeleton
                      std::to_string(std::lround(std::sqrt(ra))) + " against " +
                      std::to_string(std::lround(std::sqrt(ta))) + " pixels, square roots of their areas)");
   root_scale_ = options_.root_scale > 0 ? options_.root_scale : std::sqrt(ta / ra);
+  // The reference's joints the target lacks, from a first match; the match the transfer uses follows.
+  if (options_.reference_joints)
+    target_skeleton_ = with_reference_joints(target_skeleton_, joints_.corrected.skeleton, joints_.corrected.joint,
+                                             match_target(), stems_);
   // What does not depend on the match: the skeleton the transfer moves (slit stems doubled), its nearest
   // bones inside the shape, the reference's faces for point lookups, the blend's neighbour averaging.
-  if (options_.reference_joints) {
-    const Skeleton& R = joints_.corrected.skeleton;
-    target_skeleton_ = with_reference_joints(target_skeleton_, R, joints_.corrected.joint,
-                                             options_.matcher == "paper"
-                                                 ? match_skeletons_paper(R, target_skeleton_, options_.match)
-                                                 : match_skeletons(R, target_skeleton_, options_.match),
-                                             stems_);
-  }
   transfer_skeleton_ = split_stems(target_skeleton_, stems_);
   near_ = triangle_bones(V0_, F_, transfer_skeleton_);
   ref_faces_ = std::make_unique<FaceLocator>(RV, RF);
@@ -220,11 +216,16 @@ void Retargeter::factorise() {
                          Eigen::Map<const Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(w.size())), solver_);
 }
 
+SkeletonMatch Retargeter::match_target() const {
+  const Skeleton& R = joints_.corrected.skeleton;
+  return options_.matcher == "paper" ? match_skeletons_paper(R, target_skeleton_, options_.match)
+                                     : match_skeletons(R, target_skeleton_, options_.match);
+}
+
 void Retargeter::rematch() {
   TB_ = node_positions(transfer_skeleton_); // the pivots below move some of them, per match
   const Skeleton& R = joints_.corrected.skeleton;
-  match_ = options_.matcher == "paper" ? match_skeletons_paper(R, target_skeleton_, options_.match)
-                                       : match_skeletons(R, target_skeleton_, options_.match);
+  match_ = match_target();
   // The transfer moves the matched skeleton with slit stems doubled; where legs part is no longer a node
   // both follow, so its pair is dropped and each leg's chord runs from the trunk down its own leg.
   const Skeleton& T = transfer_skeleton_;

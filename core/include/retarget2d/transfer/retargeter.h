@@ -148,6 +148,7 @@ public:
   double root_scale() const { return root_scale_; }
 
 private:
+  SkeletonMatch match_target() const; // the reference's corrected skeleton onto the target's, by options_
   void rematch();   // match, chords, orientation, assignment, root
   void factorise(); // the solver for the current root vertices
   void smooth_face_bones();

@@ -6,7 +6,7 @@
 // self-transfer (each reference onto its own drawing) and, with ../shared/data, the real gallop onto the
 // cartoon deer and the camel (no truth there: flips, phase and swing only). RETARGET2D_ARTIFACTS=DIR writes
 // a contact sheet per row, RETARGET2D_FIGURES=DIR the two figures of the README, RETARGET2D_NO_SLITS=1
-// measures the targets without leg slits. ms/frame includes the scoring.
+// measures the targets without leg slits, RETARGET2D_NO_FLANKS=1 without flank cuts. ms/frame includes the scoring.
 //   transfer_table [DATA]
 #include "retarget2d/image/read_image.h"
 #include "retarget2d/io/image_io.h"
@@ -39,6 +39,7 @@ struct Target {
 Target target_of(const Image& image, const std::string& name) {
   TargetOptions o;
   o.slits = std::getenv("RETARGET2D_NO_SLITS") == nullptr; // to measure what the slits do
+  o.flanks = std::getenv("RETARGET2D_NO_FLANKS") == nullptr;
   return {image, target_from_image(image, name, o)};
 }
 

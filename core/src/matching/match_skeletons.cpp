@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <tuple>
 
@@ -105,29 +106,55 @@ SkeletonMatch match_skeletons(const Skeleton& reference, const Skeleton& target,
     for (double& x : at) x /= std::max(at.back(), 1e-12);
     return at;
   };
-  // The inner nodes of two chains paired junction to junction first, then closest first, within
-  // `tolerance` of normalised length and in order along both. From the tip down, the first node took the
-  // nearest free one: a fetlock took the only node of a leg that has no fetlock, its hock, and the hock was
-  // left to the junction.
+  // The inner nodes of two chains paired junction to junction first (by their share of the whole chain),
+  // then the rest closest first by their share of the way between the paired nodes on either side (the
+  // tip, the junctions, the chain's far end), in order along both and within `tolerance`. From the tip
+  // down, the first node took the nearest free one: a fetlock took the only node of a leg that has no
+  // fetlock, its hock, and the hock was left to the junction. By shares of the whole chain, the horse
+  // (whose hind legs part low, at the hock) paired its hock with its own drawing's fetlock and its fetlock
+  // with the node below.
   auto along_chains = [&](const std::vector<int>& x, const std::vector<int>& y, double tolerance) {
     const std::vector<double> px = positions(A, x), py = positions(B, y);
     const auto junction = [](const Tree& T, int n) { return T.next[static_cast<size_t>(n)].size() >= 3; };
-    std::vector<std::tuple<bool, double, size_t, size_t>> close; // (not both junctions, distance, i, j)
-    for (size_t i = 1; i + 1 < x.size(); ++i)
-      for (size_t j = 1; j + 1 < y.size(); ++j)
-        if (std::abs(py[j] - px[i]) <= tolerance)
-          close.emplace_back(!junction(A, x[i]) || !junction(B, y[j]), std::abs(py[j] - px[i]), i, j);
-    std::sort(close.begin(), close.end());
     std::vector<std::pair<size_t, size_t>> paired; // with the chains' nodes already paired to each other
     for (size_t i = 0; i < x.size(); ++i)
       for (size_t j = 0; j < y.size(); ++j)
         if (partner[static_cast<size_t>(x[i])] == y[j]) paired.emplace_back(i, j);
-    for (const auto& [other, d, i, j] : close) {
-      if (taken[static_cast<size_t>(y[j])] || partner[static_cast<size_t>(x[i])] >= 0) continue;
-      bool in_order = true;
-      for (const auto& [a, b] : paired) in_order = in_order && (a < i) == (b < j);
-      if (in_order && add(x[i], y[j])) paired.emplace_back(i, j);
-    }
+    auto in_order = [&](size_t i, size_t j) {
+      for (const auto& [a, b] : paired)
+        if ((a < i) != (b < j) || (a == i) != (b == j)) return false;
+      return true;
+    };
+    // `d(i, j)`: how far apart two inner nodes lie along their chains; infinite across a pair.
+    auto pass = [&](bool junctions, const std::function<double(size_t, size_t)>& d) {
+      std::vector<std::tuple<double, size_t, size_t>> close;
+      for (size_t i = 1; i + 1 < x.size(); ++i)
+        for (size_t j = 1; j + 1 < y.size(); ++j)
+          if ((!junctions || (junction(A, x[i]) && junction(B, y[j]))) && d(i, j) <= tolerance)
+            close.emplace_back(d(i, j), i, j);
+      std::sort(close.begin(), close.end());
+      for (const auto& [e, i, j] : close) {
+        if (taken[static_cast<size_t>(y[j])] || partner[static_cast<size_t>(x[i])] >= 0 || !in_order(i, j)) continue;
+        if (add(x[i], y[j])) paired.emplace_back(i, j);
+      }
+    };
+    pass(true, [&](size_t i, size_t j) { return std::abs(py[j] - px[i]); });
+    auto anchors = paired;
+    anchors.emplace_back(0, 0), anchors.emplace_back(x.size() - 1, y.size() - 1);
+    std::sort(anchors.begin(), anchors.end());
+    const double far = std::numeric_limits<double>::infinity();
+    pass(false, [&](size_t i, size_t j) {
+      for (size_t k = 1; k < anchors.size(); ++k) {
+        const auto [a0, b0] = anchors[k - 1];
+        const auto [a1, b1] = anchors[k];
+        if (a0 >= i || i >= a1) continue;
+        if (b0 >= j || j >= b1) return far;
+        const double sx = (px[i] - px[a0]) / std::max(px[a1] - px[a0], 1e-12);
+        const double sy = (py[j] - py[b0]) / std::max(py[b1] - py[b0], 1e-12);
+        return std::abs(sx - sy);
+      }
+      return far;
+    });
   };
   const std::vector<std::pair<int, int>> tips = [&] {
     std::vector<std::pair<int, int>> v;

@@ -59,6 +59,21 @@ std::vector<cv::Point> beside_stroke(const std::vector<cv::Point>& path, const c
   return out;
 }
 
+// The cheapest 8-connected way through a stroke of even darkness zigzags from pixel to pixel, and a mesh
+// cut along a zigzag shows it as a sawtooth once the legs part: smoothed over a quarter of the leg's
+// half-thickness r (ends kept), the cut runs along the stroke as a pen would.
+std::vector<cv::Point> smoothed(const std::vector<cv::Point>& path, double r) {
+  const int half = std::max(1, static_cast<int>(std::lround(0.25 * r)));
+  std::vector<cv::Point> out;
+  for (int i = 0; i < static_cast<int>(path.size()); ++i) {
+    const int w = std::min({half, i, static_cast<int>(path.size()) - 1 - i});
+    cv::Point2d sum(0, 0);
+    for (int k = i - w; k <= i + w; ++k) sum += cv::Point2d(path[static_cast<size_t>(k)]);
+    out.emplace_back(static_cast<int>(std::lround(sum.x / (2 * w + 1))), static_cast<int>(std::lround(sum.y / (2 * w + 1))));
+  }
+  return out;
+}
+
 // The slit's way from the notch to its end through a drawing: where the near leg is drawn over the far
 // one, its outline stroke separates them, so the cut follows the darkest way (the least-cost path, darkness
 // relative to the corridor's own range) within a corridor of one leg thickness around the stem. On a flat
@@ -126,26 +141,149 @@ std::vector<cv::Point> along_strokes(const cv::Mat& mask, const cv::Mat& picture
     path.emplace_back(k % mask.cols, k / mask.cols);
   }
   std::reverse(path.begin(), path.end());
-  // The cheapest 8-connected way through a stroke of even darkness zigzags from pixel to pixel, and a
-  // mesh cut along a zigzag shows it as a sawtooth once the legs part: smoothed over a quarter of the
-  // leg's thickness (ends kept), the cut runs along the stroke as a pen would.
-  const int half = std::max(1, static_cast<int>(std::lround(0.25 * r)));
   std::vector<cv::Point> smooth{stem.front()}; // out through the notch
-  for (int i = 0; i < static_cast<int>(path.size()); ++i) {
-    const int w = std::min({half, i, static_cast<int>(path.size()) - 1 - i});
-    cv::Point2d sum(0, 0);
-    for (int k = i - w; k <= i + w; ++k) sum += cv::Point2d(path[static_cast<size_t>(k)]);
-    smooth.emplace_back(static_cast<int>(std::lround(sum.x / (2 * w + 1))),
-                        static_cast<int>(std::lround(sum.y / (2 * w + 1))));
-  }
+  const std::vector<cv::Point> along = smoothed(path, r);
+  smooth.insert(smooth.end(), along.begin(), along.end());
   return beside_stroke(smooth, corridor, grey, lo, hi, r, width);
+}
+
+
+// Where a near leg is drawn over the body (a thigh, an upper arm), its outline stroke runs on into the
+// silhouette from the corner where it meets the body's outline. The cut-out puppet is cut free along it,
+// so the leg swings over the body rather than dragging its flank along (leg_cuts makes the project's own
+// motions so). Each side of every bone from the trunk to a leg is tried: a line 1.3 of the leg's
+// half-thicknesses r out from the leg's way up (the bone's lower half), followed down from the trunk
+// node's height, leaves the silhouette at the corner. From there the cut follows the drawing's inner
+// strokes (dark pixels deeper than the outline's own stroke, from where one meets the outline within r of
+// the corner) up to the highest one reached below a quarter of the way through the body above the corner,
+// and is kept where it climbed at least half that far. A far leg's side (drawn under the body, whose
+// outline runs on across it), a flat silhouette and a drawing without outline strokes have none; a side
+// with a slit (between two legs) keeps the slit.
+void flank_cuts(const cv::Mat& mask, const Skeleton& s, const SkeletonGraph& g, const BodyPlan& plan,
+                const std::vector<bool>& trunk, const cv::Mat& picture, cv::Mat& cuts, cv::Mat& flanks) {
+  cv::Mat grey, depth;
+  cv::cvtColor(picture, grey, cv::COLOR_BGRA2GRAY);
+  cv::distanceTransform(mask, depth, cv::DIST_L2, 3);
+  // Dark: nearer the character's darkest (its 2nd percentile) than its median.
+  int histogram[256] = {0}, count = 0;
+  for (int y = 0; y < mask.rows; ++y)
+    for (int x = 0; x < mask.cols; ++x)
+      if (mask.at<uchar>(y, x)) ++histogram[grey.at<uchar>(y, x)], ++count;
+  int lo = -1, median = -1;
+  for (int v = 0, below = 0; v < 256; ++v) {
+    below += histogram[v];
+    if (lo < 0 && 50 * below >= count) lo = v;
+    if (median < 0 && 2 * below >= count) median = v;
+  }
+  if (count == 0 || median - lo < 24) return; // a flat silhouette
+  const cv::Mat dark = mask & (grey <= lo + 0.4 * (median - lo));
+  // The outline's stroke: as deep as most of the character's pixels that deep are dark.
+  constexpr int kDeepest = 32;
+  int all[kDeepest] = {0}, in_stroke[kDeepest] = {0};
+  for (int y = 0; y < mask.rows; ++y)
+    for (int x = 0; x < mask.cols; ++x) {
+      const long d = std::lround(depth.at<float>(y, x));
+      if (d > 0 && d < kDeepest) ++all[d], in_stroke[d] += dark.at<uchar>(y, x) != 0;
+    }
+  int stroke = 0;
+  while (stroke + 1 < kDeepest && all[stroke + 1] > 0 && 2 * in_stroke[stroke + 1] >= all[stroke + 1]) ++stroke;
+  if (stroke == 0) return; // no outline drawn
+  const cv::Mat inner = dark & (depth > stroke + 1);
+  const auto pixel = [](const Eigen::Vector2d& p) {
+    return cv::Point(static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y())));
+  };
+  const auto in = [](const cv::Mat& m, const cv::Point& q) {
+    return q.x >= 0 && q.y >= 0 && q.x < m.cols && q.y < m.rows && m.at<uchar>(q) != 0;
+  };
+  const auto key = [&](const cv::Point& q) { return q.y * mask.cols + q.x; };
+  for (size_t t = 0; t < s.nodes.size(); ++t) {
+    if (!trunk[t]) continue;
+    const Eigen::Vector2d top(s.nodes[t].x, s.nodes[t].y);
+    for (const auto& link : g.next[t]) {
+      const Role role = plan.role[static_cast<size_t>(link.to)];
+      if (role != Role::FrontLeg && role != Role::HindLeg) continue;
+      const Skeleton::Bone& bone = s.bones[static_cast<size_t>(link.bone)];
+      const Eigen::Index n = bone.path.rows();
+      if (n < 6) continue;
+      const bool forward = g.index.at(bone.from) == static_cast<int>(t);
+      const auto row = [&](Eigen::Index i) { return forward ? i : n - 1 - i; }; // from the trunk down
+      std::vector<double> lower;
+      for (Eigen::Index i = n / 2; i < n; ++i) lower.push_back(bone.radius(row(i)));
+      std::nth_element(lower.begin(), lower.begin() + static_cast<long>(lower.size() / 2), lower.end());
+      const double r = std::max(lower[lower.size() / 2], 1.0);
+      const Eigen::Vector2d low = bone.path.row(row(n / 2)).transpose(), end = bone.path.row(row(n - 1)).transpose();
+      if ((low - end).norm() < 1e-9) continue;
+      const Eigen::Vector2d up = (low - end).normalized(), across(-up.y(), up.x());
+      const double height = (top - low).dot(up), depth_below = (low - end).norm();
+      const auto rise = [&](const cv::Point& q) { return (Eigen::Vector2d(q.x, q.y) - top).dot(up); };
+      for (const double sign : {1.0, -1.0}) {
+        double l = height;
+        cv::Point corner;
+        for (; l > -depth_below; l -= 1)
+          if (!in(mask, corner = pixel(low + l * up + sign * 1.3 * r * across))) break;
+        if (l == height || l <= -depth_below) continue; // outside from the start, or never out
+        const int w = static_cast<int>(std::ceil(r));
+        bool slit = false;
+        for (int dy = -w; dy <= w && !slit; ++dy)
+          for (int dx = -w; dx <= w && !slit; ++dx) slit = dx * dx + dy * dy <= w * w && in(cuts, corner + cv::Point(dx, dy));
+        if (slit) continue;
+        double body = 4; // the body's depth above the corner, along the leg's way up
+        while (in(mask, pixel(Eigen::Vector2d(corner.x, corner.y) + body * up))) body += 1;
+        const double cap = rise(corner) + 0.25 * body;
+        // Breadth first: the fewest steps along the strokes from the outline to each pixel.
+        cv::Mat from(mask.size(), CV_32S, cv::Scalar(-1));
+        std::queue<cv::Point> queue;
+        for (int dy = -w; dy <= w; ++dy)
+          for (int dx = -w; dx <= w; ++dx) {
+            const cv::Point q = corner + cv::Point(dx, dy);
+            if (dx * dx + dy * dy <= w * w && in(inner, q) && depth.at<float>(q) <= stroke + 3 && rise(q) <= cap)
+              from.at<int>(q) = key(q), queue.push(q);
+          }
+        cv::Point highest(-1, -1);
+        while (!queue.empty()) {
+          const cv::Point q = queue.front();
+          queue.pop();
+          if (highest.x < 0 || rise(q) > rise(highest)) highest = q;
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+              const cv::Point m(q.x + dx, q.y + dy);
+              if (in(inner, m) && from.at<int>(m) < 0 && rise(m) <= cap) from.at<int>(m) = key(q), queue.push(m);
+            }
+        }
+        if (highest.x < 0 || rise(highest) - rise(corner) < 0.5 * (cap - rise(corner))) continue;
+        std::vector<cv::Point> path{highest};
+        for (int k = from.at<int>(highest); k != key(path.back()); k = from.at<int>(path.back()))
+          path.emplace_back(k % mask.cols, k / mask.cols);
+        // Out through the outline, the shortest way from where the stroke meets it: the cut opens onto the
+        // background there (closed there, the outline's stroke held the leg to the belly as a hinge and
+        // kept little of what the cut is for: the panther's gallop onto itself 0.94 -> 1.06 %).
+        const cv::Point foot = path.back();
+        cv::Point out(-1, -1);
+        const int o = stroke + 4;
+        for (int dy = -o; dy <= o; ++dy)
+          for (int dx = -o; dx <= o; ++dx) {
+            const cv::Point q = foot + cv::Point(dx, dy);
+            if (!in(mask, q) && (out.x < 0 || cv::norm(q - foot) < cv::norm(out - foot))) out = q;
+          }
+        if (out.x < 0) continue;
+        std::reverse(path.begin(), path.end());
+        std::vector<cv::Point> line{out};
+        const std::vector<cv::Point> along = smoothed(path, r);
+        line.insert(line.end(), along.begin(), along.end());
+        const int width = std::clamp(static_cast<int>(std::lround(0.08 * r)), 2, 6);
+        cv::polylines(cuts, line, false, cv::Scalar(255), width, cv::LINE_8);
+        cv::polylines(flanks, line, false, cv::Scalar(255), width, cv::LINE_8);
+      }
+    }
+  }
 }
 
 } // namespace
 
-LegSlits leg_slits(const cv::Mat& mask, const Skeleton& s, const BodyPlan& plan, const cv::Mat& picture) {
+LegSlits leg_slits(const cv::Mat& mask, const Skeleton& s, const BodyPlan& plan, const cv::Mat& picture, bool flanks) {
   LegSlits out;
   out.mask = cv::Mat::zeros(mask.size(), CV_8U);
+  out.flanks = cv::Mat::zeros(mask.size(), CV_8U);
   if (plan.trunk.empty()) return out;
   const SkeletonGraph g(s);
   const auto at = [&](int i) {
@@ -220,6 +358,7 @@ LegSlits leg_slits(const cv::Mat& mask, const Skeleton& s, const BodyPlan& plan,
     const auto id = [&](int i) { return s.nodes[static_cast<size_t>(i)].id; };
     out.stems.push_back({id(top), id(part), id(a[a.size() - 2 - shared]), id(b[b.size() - 2 - shared])});
   }
+  if (flanks && !picture.empty()) flank_cuts(mask, s, g, plan, trunk, picture, out.mask, out.flanks);
   return out;
 }
 

@@ -18,8 +18,9 @@ TargetCharacter target_from_image(const Image& image, const std::string& name, c
     const ForegroundMask whole = foreground_mask(image);
     const Skeleton first = skeleton_from_mask(whole.coverage);
     LegSlits slits;
-    if (o.slits) slits = leg_slits(whole.mask, first, body_plan(first), image.bgra);
+    if (o.slits) slits = leg_slits(whole.mask, first, body_plan(first), image.bgra, o.flanks);
     out.stems = slits.stems;
+    out.flanks = slits.flanks;
     out.slit_pixels = slits.mask.empty() ? 0 : cv::countNonZero(slits.mask);
     ForegroundMask cut = whole;
     if (out.slit_pixels > 0) {

@@ -17,14 +17,19 @@ struct LegStem {
   int leg_a = 0, leg_b = 0; // node ids: the first node below `part` on each leg
 };
 struct LegSlits {
-  cv::Mat mask;               // CV_8U, 255 on the slits (2 to 6 pixels wide by the legs' thickness)
-  std::vector<LegStem> stems; // one per slit
+  cv::Mat mask;               // CV_8U, 255 on every cut (2 to 6 pixels wide by the legs' thickness)
+  std::vector<LegStem> stems; // one per slit between two legs
+  cv::Mat flanks;             // CV_8U, 255 on the flank cuts alone (a part of `mask`)
 };
-// With the drawing, the slit follows its strokes (the near leg's outline) rather than the stem's middle.
+// With the drawing, the slit follows its strokes (the near leg's outline) rather than the stem's middle,
+// and with `flanks`, a near leg drawn over the body is cut free of it along its outline stroke, from the
+// body's outline a quarter of the way up through the body (flank cuts; none where the drawing has no
+// outline strokes).
 //   mask      CV_8U, nonzero on the character
 //   skeleton  of that mask;  plan  its body_plan
-//   picture   BGRA drawing the mask is of (empty: cut along the stem)
-LegSlits leg_slits(const cv::Mat& mask, const Skeleton& skeleton, const BodyPlan& plan, const cv::Mat& picture = {});
+//   picture   BGRA drawing the mask is of (empty: cut along the stem, and no flank cuts)
+LegSlits leg_slits(const cv::Mat& mask, const Skeleton& skeleton, const BodyPlan& plan, const cv::Mat& picture = {},
+                   bool flanks = true);
 
 // The skeleton with each slit stem doubled, so each leg has its own bones up to the trunk: leg b's copy of
 // the stem (new nodes, ids after the largest) and the original for leg a, each moved half a thickness

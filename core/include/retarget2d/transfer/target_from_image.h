@@ -16,6 +16,7 @@ struct TargetCharacter {
   Skeleton skeleton;
   std::vector<LegStem> stems;
   int slit_pixels = 0; // 0 when no legs overlap
+  cv::Mat flanks;      // CV_8U, the image's size: 255 on the flank cuts (LegSlits::flanks), to draw them closed
   // BGRA, the image's size: the drawing to texture the frames with, transparent off the character (a
   // silhouette on a coloured background, as MPEG-7's white on black, would otherwise bring its background
   // in wherever a frame samples just outside the outline).
@@ -25,6 +26,7 @@ struct TargetCharacter {
 struct TargetOptions {
   int triangles = 2000; // of the mesh
   bool slits = true;    // cut overlapping legs apart
+  bool flanks = true;   // and near legs drawn over the body free of it (with `slits`)
 };
 
 // Throws InputError naming `name` when the image has no usable character or skeleton.

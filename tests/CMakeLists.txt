@@ -40,7 +40,8 @@ target_link_libraries(test_motion PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(test_motion PRIVATE RETARGET2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 retarget2d_test(test_matching matching/match_skeletons_test.cpp)
 retarget2d_test(test_transfer transfer/deformation_solver_test.cpp transfer/bone_changes_test.cpp
-  transfer/retargeter_test.cpp transfer/target_from_image_test.cpp transfer/reference_joints_test.cpp)
+  transfer/retargeter_test.cpp transfer/target_from_image_test.cpp transfer/reference_joints_test.cpp
+  transfer/leg_slits_test.cpp)
 add_dependencies(test_transfer retarget2d)
 retarget2d_test(test_cli cli/match_command_test.cpp cli/joints_command_test.cpp cli/mesh_command_test.cpp cli/skeleton_command_test.cpp
   cli/run_command_test.cpp)

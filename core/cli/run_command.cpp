@@ -116,6 +116,7 @@ int run_command(const RunArgs& args) {
                      std::to_string(rt->match().pairs.size()) + " node pairs)");
   const double prepare_s = since(t);
 
+  exports.flanks = target.flanks;
   const RunReport report = write_run(*rt, target.texture, args.output, exports,
                                      {{"target_s", target_s}, {"joints_s", joints_s}, {"prepare_s", prepare_s}});
   if (args.json)

@@ -65,19 +65,21 @@ cv::Mat flat(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, const cv::Sca
 
 // Eight frames: the reference (grey), the retargeted target (textured) and, when there is one, the
 // target's own ground-truth motion (blue).
-void sheet(const Retargeter& rt, const cv::Mat& texture, const Sequence* truth, const std::string& path) {
+void sheet(const Retargeter& rt, const Target& target, const Sequence* truth, const std::string& path) {
   Eigen::MatrixX2d V0, RV, GV;
   Eigen::MatrixX3i F, RF, GF;
   mesh_to_matrices(rt.target(), V0, F);
   mesh_to_matrices(rt.reference().base, RV, RF);
   if (truth) mesh_to_matrices(truth->base, GV, GF);
+  const std::vector<std::vector<int>> gussets = boundary_along(target.character.flanks, V0, F);
   std::vector<cv::Mat> rows[3];
   for (int t = 0; t < rt.frames(); t += std::max(1, (rt.frames() + 7) / 8)) {
     rows[0].push_back(flat(rt.reference().frames[static_cast<size_t>(t)], RF, cv::Scalar(110, 110, 110, 255)));
     const Eigen::MatrixX2d V = rt.frame(t).V;
     Eigen::RowVector2d o;
     const cv::Mat c = canvas_for(V, o);
-    rows[1].push_back(render_slit(texture, V0, V.rowwise() - o, F, c.size(), 8, 2000, rt.face_order()));
+    rows[1].push_back(render_slit(target.image.bgra, V0, V.rowwise() - o, F, c.size(), 8, 2000, rt.face_order(), {},
+                                  gussets));
     if (truth) rows[2].push_back(flat(truth->frames[static_cast<size_t>(t)], GF, cv::Scalar(200, 120, 40, 255)));
   }
   std::vector<cv::Mat> all;
@@ -85,7 +87,7 @@ void sheet(const Retargeter& rt, const cv::Mat& texture, const Sequence* truth, 
   write_image(contact_sheet(all, {}, static_cast<int>(rows[0].size()), 220), path);
 }
 
-void row(const std::string& name, const Retargeter& rt, const Sequence* truth, const cv::Mat& texture) {
+void row(const std::string& name, const Retargeter& rt, const Sequence* truth, const Target& target) {
   const auto start = std::chrono::steady_clock::now();
   const test::TransferScore s = test::score_transfer(rt, truth);
   const double ms =
@@ -98,7 +100,7 @@ void row(const std::string& name, const Retargeter& rt, const Sequence* truth, c
                 "-", s.feet_phase, s.feet_swing, s.feet, "-", ms);
   if (const char* dir = std::getenv("RETARGET2D_ARTIFACTS")) {
     std::filesystem::create_directories(dir);
-    sheet(rt, texture, truth, std::string(dir) + "/transfer-" + name + ".png");
+    sheet(rt, target, truth, std::string(dir) + "/transfer-" + name + ".png");
   }
 }
 
@@ -142,13 +144,14 @@ int main(int argc, char** argv) {
                     t.character.stems);
       const Sequence gt = test::sequence_of(truth);
       const std::string name = ref_animal + "-" + gait + "_to_" + tgt_animal;
-      row(name, rt, &gt, t.image.bgra);
+      row(name, rt, &gt, t);
       if (std::string(gait) == "gallop") {
         Figure& fig = figures[ref_animal];
         Eigen::MatrixX2d V0, RV;
         Eigen::MatrixX3i F, RF;
         mesh_to_matrices(rt.target(), V0, F);
         mesh_to_matrices(rt.reference().base, RV, RF);
+        const std::vector<std::vector<int>> gussets = boundary_along(t.character.flanks, V0, F);
         if (fig.cells.empty())
           fig.add(strip(rt.reference().frames,
                         [&](const Eigen::MatrixX2d& V, cv::Size size) {
@@ -159,12 +162,12 @@ int main(int argc, char** argv) {
         for (int f = 0; f < rt.frames(); ++f) solved.push_back(rt.frame(f).V);
         fig.add(strip(solved,
                       [&](const Eigen::MatrixX2d& V, cv::Size size) {
-                        return render_slit(t.image.bgra, V0, V, F, size, 8, 2000, rt.face_order());
+                        return render_slit(t.image.bgra, V0, V, F, size, 8, 2000, rt.face_order(), {}, gussets);
                       }),
                 tgt_animal);
       }
       rt.set_transfer(Transfer::Feet);
-      row(name + "(feet)", rt, &gt, t.image.bgra);
+      row(name + "(feet)", rt, &gt, t);
     }
   if (const char* dir = std::getenv("RETARGET2D_FIGURES")) {
     for (const auto& [animal, fig] : figures)
@@ -178,7 +181,7 @@ int main(int argc, char** argv) {
       const Target t = target_of({ref.character.image, true}, animal);
       const Sequence seq = test::sequence_of(ref);
       const Retargeter rt(seq, t.character.mesh.mesh, t.character.skeleton, {}, nullptr, t.character.stems);
-      row(std::string(animal) + "-" + gait + "_to_self", rt, &seq, t.image.bgra);
+      row(std::string(animal) + "-" + gait + "_to_self", rt, &seq, t);
     }
   const auto data = argc > 1 ? std::optional<std::string>(argv[1]) : test::shared_data();
   if (!data) {
@@ -192,9 +195,9 @@ int main(int argc, char** argv) {
         {"sumner-horse_to_sumner-camel", "/motion/sumner_gallop_2d/camel/image.png"}}) {
     const Target t = target_of(read_image(*data + path), name);
     Retargeter rt(gallop, t.character.mesh.mesh, t.character.skeleton, {}, &joints, t.character.stems);
-    row(name, rt, nullptr, t.image.bgra);
+    row(name, rt, nullptr, t);
     rt.set_transfer(Transfer::Feet);
-    row(name + "(feet)", rt, nullptr, t.image.bgra);
+    row(name + "(feet)", rt, nullptr, t);
   }
   // Robustness: the project's horse gallop onto every MPEG-7 silhouette (no truth, no drawing): each run
   // completes; how many triangles turn over, and whether the matched feet move in phase.

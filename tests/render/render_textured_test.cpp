@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include <map>
+#include <set>
+
 using namespace retarget2d;
 
 namespace {
@@ -73,7 +76,70 @@ struct CutBlocks {
   }
 };
 
+// A block (x 10 to 50, y 10 to 50) of 10-pixel quads cut from its bottom edge up the middle to y = 30:
+// the cut's vertices below y = 30 doubled, the left copies for the left quads.
+struct NotchedBlock {
+  Eigen::MatrixX2d T;
+  Eigen::MatrixX3i F;
+  cv::Mat picture, cut;
+  NotchedBlock() {
+    std::vector<Eigen::RowVector2d> points;
+    std::map<std::pair<int, int>, int> left, right; // grid (i, j) -> vertex, as the left and right quads see it
+    for (int j = 0; j < 5; ++j)
+      for (int i = 0; i < 5; ++i) {
+        left[{i, j}] = right[{i, j}] = static_cast<int>(points.size());
+        points.emplace_back(10 + 10 * i, 10 + 10 * j);
+        if (i == 2 && j > 2) right[{i, j}] = static_cast<int>(points.size()), points.emplace_back(30, 10 + 10 * j);
+      }
+    std::vector<Eigen::RowVector3i> faces;
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 4; ++i) {
+        auto& v = i < 2 ? left : right;
+        const int a = v[{i, j}], b = v[{i + 1, j}], c = v[{i + 1, j + 1}], d = v[{i, j + 1}];
+        faces.emplace_back(a, b, c), faces.emplace_back(a, c, d);
+      }
+    T.resize(static_cast<Eigen::Index>(points.size()), 2);
+    F.resize(static_cast<Eigen::Index>(faces.size()), 3);
+    for (size_t k = 0; k < points.size(); ++k) T.row(static_cast<Eigen::Index>(k)) = points[k];
+    for (size_t k = 0; k < faces.size(); ++k) F.row(static_cast<Eigen::Index>(k)) = faces[k];
+    picture = cv::Mat(64, 64, CV_8UC4, cv::Scalar(0, 0, 0, 0));
+    cv::rectangle(picture, cv::Rect(10, 10, 40, 40), cv::Scalar(200, 150, 100, 255), cv::FILLED);
+    cut = cv::Mat::zeros(64, 64, CV_8U);
+    cv::line(cut, {30, 30}, {30, 51}, cv::Scalar(255), 1);
+  }
+};
+
 } // namespace
+
+// The boundary along a cut runs from one side of its mouth up the cut and down the other; the gap it
+// opens (a leg cut free of the body swinging out) is painted closed, and nothing past its mouth.
+TEST(RenderTextured, TheGapACutOpensIsPaintedClosedAndNothingPastItsMouth) {
+  const NotchedBlock b;
+  const std::vector<std::vector<int>> runs = boundary_along(b.cut, b.T, b.F);
+  ASSERT_EQ(runs.size(), 1u);
+  std::set<std::pair<double, double>> along;
+  for (const int v : runs[0]) along.emplace(b.T(v, 0), b.T(v, 1));
+  EXPECT_EQ(runs[0].size(), 5u) << "both sides of the cut at y = 40 and 50, and its top";
+  EXPECT_EQ(along, (std::set<std::pair<double, double>>{{30, 30}, {30, 40}, {30, 50}}));
+  EXPECT_TRUE(boundary_along(cv::Mat::zeros(64, 64, CV_8U), b.T, b.F).empty());
+  // The right half below the cut's top swings out: the cut opens into a wedge 12 pixels wide at the bottom.
+  Eigen::MatrixX2d V = b.T;
+  for (Eigen::Index v = 0; v < V.rows(); ++v) {
+    const bool right = V(v, 0) > 30 || (V(v, 0) == 30 && v > 0 && b.T(v - 1, 0) == 30 && b.T(v - 1, 1) == b.T(v, 1));
+    if (right && V(v, 1) > 30) V(v, 0) += 0.6 * (V(v, 1) - 30);
+  }
+  const cv::Size canvas(80, 64);
+  const cv::Mat open = render_slit(b.picture, b.T, V, b.F, canvas, 0, 0);
+  const cv::Mat closed = render_slit(b.picture, b.T, V, b.F, canvas, 0, 0, {}, {}, runs);
+  const cv::Point inside(34, 46); // in the wedge
+  EXPECT_EQ(open.at<cv::Vec4b>(inside)[3], 0);
+  EXPECT_EQ(closed.at<cv::Vec4b>(inside)[3], 255);
+  EXPECT_LT(cv::norm(cv::Vec3d(closed.at<cv::Vec4b>(inside)[0], closed.at<cv::Vec4b>(inside)[1],
+                               closed.at<cv::Vec4b>(inside)[2]) - cv::Vec3d(200, 150, 100)), 2)
+      << "painted from the block's colour, not the transparent canvas";
+  for (int y = 54; y < canvas.height; ++y)
+    for (int x = 0; x < canvas.width; ++x) EXPECT_EQ(closed.at<cv::Vec4b>(y, x)[3], 0) << x << ", " << y;
+}
 
 // The faces along the cut are beside a slit, the faces along the outline are not.
 TEST(RenderTextured, SlitFacesAreTheOnesAlongACutThroughThePicture) {

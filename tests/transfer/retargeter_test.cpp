@@ -38,11 +38,12 @@ Retargeter retargeter(const Pair& p, const RetargetOptions& options = {}) {
 } // namespace
 
 // The method's own check: the reference's motion onto its own drawing (meshed anew from the picture)
-// follows the reference frames. Measured (transfer_table): 0.68 to 1.10 % of the height on the project's
-// motions (horse and cat 0.68 to 1.02 %); the goal is 1 %, met by the four walks and the cat's
-// gallop. Carrying the reference's own gradients is what brought the walks and the cat under it.
+// follows the reference frames within 1 % of the height (the goal). Measured (transfer_table):
+// 0.59 to 0.97 % on the eight motions (the horse's and the panther's gallops 1.05 and 1.08 % before the
+// flank cuts and the limb nodes paired between their neighbours' pairs). Carrying the reference's own
+// gradients is what brought the walks and the cat under it first.
 TEST(Retargeter, SelfTransferFollowsTheReferenceFrames) {
-  for (const char* animal : {"horse", "cat"})
+  for (const char* animal : {"horse", "panther", "camel", "cat"})
     for (const char* gait : {"walk", "gallop"}) {
       const Pair p = pair(animal, animal, gait);
       const Retargeter rt = retargeter(p);
@@ -55,7 +56,7 @@ TEST(Retargeter, SelfTransferFollowsTheReferenceFrames) {
                   "%.3f (standing still %.3f), %d flipped\n",
                   animal, gait, 100 * s.error, 100 * b.error, s.iou, s.static_iou, s.flipped);
       EXPECT_EQ(s.flipped, 0);
-      EXPECT_LT(s.error, 0.012) << animal << " " << gait;
+      EXPECT_LT(s.error, 0.01) << animal << " " << gait;
       EXPECT_LT(s.error, b.error) << animal << " " << gait;
       EXPECT_GT(s.iou, s.static_iou + 0.1) << animal << " " << gait;
       EXPECT_GT(s.feet_phase, 0.9);

@@ -116,9 +116,11 @@ RunReport write_run(const Retargeter& rt, const cv::Mat& texture, const std::str
                           2 * static_cast<int>(std::ceil((hi.y() - lo.y()) / 2)));
     if (options.png) fs::create_directory(tmp.path / "frames");
     const std::vector<bool> beside = slit_faces(texture, V0, F);
+    const std::vector<std::vector<int>> gussets = boundary_along(options.flanks, V0, F);
     for (int t = 0; t < n; ++t) {
       const Eigen::MatrixX2d V = frames[static_cast<size_t>(t)].V.rowwise() - lo.transpose();
-      cv::Mat image = render_slit(texture, V0, V, F, canvas, options.grow, 0.01 * area, rt.face_order(), beside);
+      cv::Mat image =
+          render_slit(texture, V0, V, F, canvas, options.grow, 0.01 * area, rt.face_order(), beside, gussets);
       if (options.png) {
         char name[32];
         std::snprintf(name, sizeof name, "frame_%04d.png", t + 1);

@@ -25,9 +25,9 @@ cv::Vec4d sample(const cv::Mat& tex, double x, double y) {
   return out;
 }
 
-// Paints the pixels flagged in `holes` (CV_8U, changed) from their unflagged neighbours, growing inwards
-// from the rim: each pass gives the flagged pixels touching painted ones their painted neighbours' mean
-// colour.
+// Paints the pixels flagged in `holes` (CV_8U, changed) from their unflagged opaque neighbours, growing
+// inwards from the rim: each pass gives the flagged pixels touching painted ones their painted neighbours'
+// mean colour. The transparent canvas around a gap open to it lends no colour (it darkened the rim).
 void paint_from_rim(cv::Mat& bgra, cv::Mat& holes) {
   std::vector<cv::Point> left;
   cv::findNonZero(holes, left);
@@ -41,6 +41,7 @@ void paint_from_rim(cv::Mat& bgra, cv::Mat& holes) {
         const cv::Point q = p + d;
         if (q.x < 0 || q.y < 0 || q.x >= bgra.cols || q.y >= bgra.rows || holes.at<uchar>(q)) continue;
         const cv::Vec4b c = bgra.at<cv::Vec4b>(q);
+        if (c[3] < 128) continue;
         sum += cv::Vec4i(c[0], c[1], c[2], c[3]), ++count;
       }
       if (count == 0) {
@@ -152,10 +153,71 @@ std::vector<bool> slit_faces(const cv::Mat& texture, const Eigen::MatrixX2d& T, 
   return out;
 }
 
+std::vector<std::vector<int>> boundary_along(const cv::Mat& cuts, const Eigen::MatrixX2d& T, const Eigen::MatrixX3i& F) {
+  if (cuts.empty() || cv::countNonZero(cuts) == 0) return {};
+  // The boundary edges as each face runs them: a loop's next vertex after each of its vertices.
+  std::map<std::pair<int, int>, int> uses;
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) ++uses[{std::min(F(f, k), F(f, (k + 1) % 3)), std::max(F(f, k), F(f, (k + 1) % 3))}];
+  std::map<int, int> next;
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = F(f, k), b = F(f, (k + 1) % 3);
+      if (uses[{std::min(a, b), std::max(a, b)}] == 1) next[a] = b;
+    }
+  // On a cut: within two and a half pixels of one at rest (the mesh's boundary runs along a cut's sides).
+  cv::Mat near;
+  cv::dilate(cuts, near, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
+  const auto on = [&](int v) {
+    const int x = static_cast<int>(std::floor(T(v, 0))), y = static_cast<int>(std::floor(T(v, 1)));
+    return x >= 0 && y >= 0 && x < near.cols && y < near.rows && near.at<uchar>(y, x) != 0;
+  };
+  std::vector<std::vector<int>> out;
+  std::map<int, bool> seen;
+  for (const auto& [first, unused] : next) {
+    if (seen[first]) continue;
+    std::vector<int> loop{first};
+    seen[first] = true;
+    for (int v = next[first]; v != first && next.count(v) && !seen[v]; v = next[v]) loop.push_back(v), seen[v] = true;
+    // Runs of consecutive vertices on a cut, starting from a vertex off every cut.
+    const auto start = std::find_if(loop.begin(), loop.end(), [&](int v) { return !on(v); });
+    if (start == loop.end()) continue;
+    std::rotate(loop.begin(), start, loop.end());
+    std::vector<int> run;
+    for (size_t k = 0; k <= loop.size(); ++k) {
+      if (k < loop.size() && on(loop[k])) {
+        run.push_back(loop[k]);
+        continue;
+      }
+      if (run.size() >= 3) out.push_back(run);
+      run.clear();
+    }
+  }
+  return out;
+}
+
 cv::Mat render_slit(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eigen::MatrixX2d& V,
                     const Eigen::MatrixX3i& F, cv::Size canvas, double grow, double pinhole,
-                    const std::vector<int>& order, const std::vector<bool>& given) {
+                    const std::vector<int>& order, const std::vector<bool>& given,
+                    const std::vector<std::vector<int>>& gussets) {
   cv::Mat out = render_textured(texture, T, V, F, canvas, order);
+  if (!gussets.empty()) {
+    // Each stretch closed by the segment between its ends (the cut's mouth) is the gap the cut has opened:
+    // painted where the frame leaves it transparent.
+    constexpr int kShift = 4;
+    cv::Mat gaps = cv::Mat::zeros(canvas, CV_8U);
+    for (const auto& run : gussets) {
+      std::vector<cv::Point> polygon;
+      for (const int v : run)
+        polygon.emplace_back(static_cast<int>(std::lround(V(v, 0) * (1 << kShift))),
+                             static_cast<int>(std::lround(V(v, 1) * (1 << kShift))));
+      cv::fillPoly(gaps, std::vector<std::vector<cv::Point>>{polygon}, cv::Scalar(255), cv::LINE_8, kShift);
+    }
+    std::vector<cv::Mat> channels;
+    cv::split(out, channels);
+    gaps &= channels[3] < 128;
+    paint_from_rim(out, gaps);
+  }
   if (grow > 0) {
     // The faces beside the slits cover a band along each side of every slit; closing that band (a disk of
     // radius `grow`) finds the cracks between its sides, which are painted from their rims. A slit opened

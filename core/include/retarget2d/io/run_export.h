@@ -12,6 +12,7 @@ struct RunExport {
   bool obj = true, png = true, mp4 = true, gif = false; // --formats
   double fps = 24;
   double grow = 8; // slits open by less than about twice this (pixels) are drawn closed (render_slit)
+  cv::Mat flanks;  // the target's flank cuts (TargetCharacter::flanks): the gaps they open drawn closed
   // Called after each frame is solved and after each is rendered: (stage, done, total).
   std::function<void(const char* stage, int done, int total)> progress;
 };

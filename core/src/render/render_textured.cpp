@@ -153,7 +153,8 @@ std::vector<bool> slit_faces(const cv::Mat& texture, const Eigen::MatrixX2d& T, 
   return out;
 }
 
-std::vector<std::vector<int>> boundary_along(const cv::Mat& cuts, const Eigen::MatrixX2d& T, const Eigen::MatrixX3i& F) {
+std::vector<std::vector<int>> boundary_along(const cv::Mat& cuts, const Eigen::MatrixX2d& T,
+                                            const Eigen::MatrixX3i& F) {
   if (cuts.empty() || cv::countNonZero(cuts) == 0) return {};
   // The boundary edges as each face runs them: a loop's next vertex after each of its vertices.
   std::map<std::pair<int, int>, int> uses;

@@ -69,7 +69,8 @@ std::vector<cv::Point> smoothed(const std::vector<cv::Point>& path, double r) {
     const int w = std::min({half, i, static_cast<int>(path.size()) - 1 - i});
     cv::Point2d sum(0, 0);
     for (int k = i - w; k <= i + w; ++k) sum += cv::Point2d(path[static_cast<size_t>(k)]);
-    out.emplace_back(static_cast<int>(std::lround(sum.x / (2 * w + 1))), static_cast<int>(std::lround(sum.y / (2 * w + 1))));
+    out.emplace_back(static_cast<int>(std::lround(sum.x / (2 * w + 1))),
+                     static_cast<int>(std::lround(sum.y / (2 * w + 1))));
   }
   return out;
 }
@@ -147,6 +148,42 @@ std::vector<cv::Point> along_strokes(const cv::Mat& mask, const cv::Mat& picture
   return beside_stroke(smooth, corridor, grey, lo, hi, r, width);
 }
 
+// The strokes a drawing has inside its silhouette, off its outline: dark pixels (nearer the character's
+// darkest, its 2nd percentile, than its median) deeper than the outline's own stroke (as deep as most of
+// the character's pixels that deep are dark). Empty on a flat silhouette or a drawing without outline.
+struct InnerStrokes {
+  cv::Mat mask;  // CV_8U, nonzero on them
+  cv::Mat depth; // CV_32F, each pixel's distance to the background
+  int outline = 0;
+};
+InnerStrokes inner_strokes(const cv::Mat& mask, const cv::Mat& picture) {
+  InnerStrokes out;
+  cv::Mat grey;
+  cv::cvtColor(picture, grey, cv::COLOR_BGRA2GRAY);
+  cv::distanceTransform(mask, out.depth, cv::DIST_L2, 3);
+  int histogram[256] = {0}, count = 0;
+  for (int y = 0; y < mask.rows; ++y)
+    for (int x = 0; x < mask.cols; ++x)
+      if (mask.at<uchar>(y, x)) ++histogram[grey.at<uchar>(y, x)], ++count;
+  int lo = -1, median = -1;
+  for (int v = 0, below = 0; v < 256; ++v) {
+    below += histogram[v];
+    if (lo < 0 && 50 * below >= count) lo = v;
+    if (median < 0 && 2 * below >= count) median = v;
+  }
+  if (count == 0 || median - lo < 24) return out;
+  const cv::Mat dark = mask & (grey <= lo + 0.4 * (median - lo));
+  constexpr int kDeepest = 32;
+  int all[kDeepest] = {0}, in_stroke[kDeepest] = {0};
+  for (int y = 0; y < mask.rows; ++y)
+    for (int x = 0; x < mask.cols; ++x) {
+      const long d = std::lround(out.depth.at<float>(y, x));
+      if (d > 0 && d < kDeepest) ++all[d], in_stroke[d] += dark.at<uchar>(y, x) != 0;
+    }
+  for (int d = 1; d < kDeepest && all[d] > 0 && 2 * in_stroke[d] >= all[d]; ++d) out.outline = d;
+  if (out.outline > 0) out.mask = dark & (out.depth > out.outline + 1);
+  return out;
+}
 
 // Where a near leg is drawn over the body (a thigh, an upper arm), its outline stroke runs on into the
 // silhouette from the corner where it meets the body's outline. The cut-out puppet is cut free along it,
@@ -158,37 +195,15 @@ std::vector<cv::Point> along_strokes(const cv::Mat& mask, const cv::Mat& picture
 // the corner) up to the highest one reached below a quarter of the way through the body above the corner,
 // and is kept where it climbed at least half that far. A far leg's side (drawn under the body, whose
 // outline runs on across it), a flat silhouette and a drawing without outline strokes have none; a side
-// with a slit (between two legs) keeps the slit.
+// with a slit (between two legs) keeps the slit. Cut half the way up, as the generator does, the horse
+// gallop onto itself was 1.04 % off (0.97 % as kept), the horse onto the goat 1.52 % (1.44 %).
 void flank_cuts(const cv::Mat& mask, const Skeleton& s, const SkeletonGraph& g, const BodyPlan& plan,
                 const std::vector<bool>& trunk, const cv::Mat& picture, cv::Mat& cuts, cv::Mat& flanks) {
-  cv::Mat grey, depth;
-  cv::cvtColor(picture, grey, cv::COLOR_BGRA2GRAY);
-  cv::distanceTransform(mask, depth, cv::DIST_L2, 3);
-  // Dark: nearer the character's darkest (its 2nd percentile) than its median.
-  int histogram[256] = {0}, count = 0;
-  for (int y = 0; y < mask.rows; ++y)
-    for (int x = 0; x < mask.cols; ++x)
-      if (mask.at<uchar>(y, x)) ++histogram[grey.at<uchar>(y, x)], ++count;
-  int lo = -1, median = -1;
-  for (int v = 0, below = 0; v < 256; ++v) {
-    below += histogram[v];
-    if (lo < 0 && 50 * below >= count) lo = v;
-    if (median < 0 && 2 * below >= count) median = v;
-  }
-  if (count == 0 || median - lo < 24) return; // a flat silhouette
-  const cv::Mat dark = mask & (grey <= lo + 0.4 * (median - lo));
-  // The outline's stroke: as deep as most of the character's pixels that deep are dark.
-  constexpr int kDeepest = 32;
-  int all[kDeepest] = {0}, in_stroke[kDeepest] = {0};
-  for (int y = 0; y < mask.rows; ++y)
-    for (int x = 0; x < mask.cols; ++x) {
-      const long d = std::lround(depth.at<float>(y, x));
-      if (d > 0 && d < kDeepest) ++all[d], in_stroke[d] += dark.at<uchar>(y, x) != 0;
-    }
-  int stroke = 0;
-  while (stroke + 1 < kDeepest && all[stroke + 1] > 0 && 2 * in_stroke[stroke + 1] >= all[stroke + 1]) ++stroke;
-  if (stroke == 0) return; // no outline drawn
-  const cv::Mat inner = dark & (depth > stroke + 1);
+  const InnerStrokes strokes = inner_strokes(mask, picture);
+  if (strokes.mask.empty()) return;
+  const cv::Mat& inner = strokes.mask;
+  const cv::Mat& depth = strokes.depth;
+  const int stroke = strokes.outline;
   const auto pixel = [](const Eigen::Vector2d& p) {
     return cv::Point(static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y())));
   };
@@ -211,7 +226,8 @@ void flank_cuts(const cv::Mat& mask, const Skeleton& s, const SkeletonGraph& g, 
       for (Eigen::Index i = n / 2; i < n; ++i) lower.push_back(bone.radius(row(i)));
       std::nth_element(lower.begin(), lower.begin() + static_cast<long>(lower.size() / 2), lower.end());
       const double r = std::max(lower[lower.size() / 2], 1.0);
-      const Eigen::Vector2d low = bone.path.row(row(n / 2)).transpose(), end = bone.path.row(row(n - 1)).transpose();
+      const Eigen::Vector2d low = bone.path.row(row(n / 2)).transpose();
+      const Eigen::Vector2d end = bone.path.row(row(n - 1)).transpose();
       if ((low - end).norm() < 1e-9) continue;
       const Eigen::Vector2d up = (low - end).normalized(), across(-up.y(), up.x());
       const double height = (top - low).dot(up), depth_below = (low - end).norm();
@@ -225,7 +241,8 @@ void flank_cuts(const cv::Mat& mask, const Skeleton& s, const SkeletonGraph& g, 
         const int w = static_cast<int>(std::ceil(r));
         bool slit = false;
         for (int dy = -w; dy <= w && !slit; ++dy)
-          for (int dx = -w; dx <= w && !slit; ++dx) slit = dx * dx + dy * dy <= w * w && in(cuts, corner + cv::Point(dx, dy));
+          for (int dx = -w; dx <= w && !slit; ++dx)
+            slit = dx * dx + dy * dy <= w * w && in(cuts, corner + cv::Point(dx, dy));
         if (slit) continue;
         double body = 4; // the body's depth above the corner, along the leg's way up
         while (in(mask, pixel(Eigen::Vector2d(corner.x, corner.y) + body * up))) body += 1;
@@ -256,7 +273,8 @@ void flank_cuts(const cv::Mat& mask, const Skeleton& s, const SkeletonGraph& g, 
           path.emplace_back(k % mask.cols, k / mask.cols);
         // Out through the outline, the shortest way from where the stroke meets it: the cut opens onto the
         // background there (closed there, the outline's stroke held the leg to the belly as a hinge and
-        // kept little of what the cut is for: the panther's gallop onto itself 0.94 -> 1.06 %).
+        // kept little of what the cut is for: the panther's gallop onto itself 0.94 -> 1.06 %, measured
+        // before the cut was smoothed).
         const cv::Point foot = path.back();
         cv::Point out(-1, -1);
         const int o = stroke + 4;
@@ -280,7 +298,8 @@ void flank_cuts(const cv::Mat& mask, const Skeleton& s, const SkeletonGraph& g, 
 
 } // namespace
 
-LegSlits leg_slits(const cv::Mat& mask, const Skeleton& s, const BodyPlan& plan, const cv::Mat& picture, bool flanks) {
+LegSlits leg_slits(const cv::Mat& mask, const Skeleton& s, const BodyPlan& plan, const cv::Mat& picture,
+                   bool flanks) {
   LegSlits out;
   out.mask = cv::Mat::zeros(mask.size(), CV_8U);
   out.flanks = cv::Mat::zeros(mask.size(), CV_8U);

@@ -1,10 +1,13 @@
 #include "retarget2d/image/foreground_mask.h"
+#include "retarget2d/motion/motion_joints.h"
 #include "retarget2d/matching/body_plan.h"
 #include "retarget2d/skeleton/skeleton_from_mask.h"
 #include "retarget2d/synth/animals.h"
 #include "retarget2d/synth/character.h"
 #include "retarget2d/transfer/leg_slits.h"
+#include "retarget2d/transfer/target_from_image.h"
 #include "support/test_support.h"
+#include "support/transfer_eval.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -74,4 +77,35 @@ TEST(LegSlits, NoFlankCutsWithoutOutlineStrokes) {
   for (const char* path : {"/characters/glid/deer/image.png", "/characters/glid/horse/image.png",
                            "/motion/sumner_gallop_2d/camel/image.png"})
     EXPECT_EQ(cv::countNonZero(slits_of(read_image(*data + path)).flanks), 0) << path;
+}
+
+// The characters drawn with random proportions and poses (seeds 1 to 4 of the six targets), galloped by
+// their pair's reference with and without flank cuts: the cuts turn no more triangles over and keep every
+// foot in phase that was. Measured: 23 of the 24 cut; 10 triangle-frames turned over without the cuts, 6
+// with (all on one camel), 21 of 24 in phase either way.
+TEST(LegSlits, FlankCutsTurnNoMoreTrianglesOverOnRandomisedCharacters) {
+  const Sequence horse = test::sequence_of(make_motion("horse", "gallop"));
+  const Sequence panther = test::sequence_of(make_motion("panther", "gallop"));
+  const MotionJoints horse_joints = motion_joints(horse), panther_joints = motion_joints(panther);
+  int flipped[2] = {0, 0}, in_phase[2] = {0, 0}, cut = 0;
+  for (const auto& [reference, target] : paper_pairs())
+    for (unsigned seed = 1; seed <= 4; ++seed) {
+      const DrawnCharacter c = draw_character(animal_anatomy(target, seed), 1000);
+      const bool horses = reference == "horse";
+      for (const bool flanks : {false, true}) {
+        TargetOptions o;
+        o.flanks = flanks;
+        const TargetCharacter t = target_from_image({c.image, true}, target, o);
+        cut += flanks && cv::countNonZero(t.flanks) > 0;
+        const Retargeter rt(horses ? horse : panther, t.mesh.mesh, t.skeleton, {},
+                            horses ? &horse_joints : &panther_joints, t.stems);
+        const test::TransferScore s = test::score_transfer(rt, nullptr);
+        flipped[flanks] += s.flipped, in_phase[flanks] += s.feet_phase > 0.9;
+      }
+    }
+  std::cout << cut << " of 24 cut; turned over " << flipped[0] << " without, " << flipped[1] << " with; in phase "
+            << in_phase[0] << " and " << in_phase[1] << "\n";
+  EXPECT_GE(cut, 20);
+  EXPECT_LE(flipped[1], flipped[0]);
+  EXPECT_GE(in_phase[1], in_phase[0]);
 }

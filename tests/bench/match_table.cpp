@@ -214,6 +214,21 @@ int main(int argc, char** argv) {
                   "and bone counts on %d of %zu, a node up to %.1f %% of the size from the nearest of the other\n",
                   name[k], right[k], reach[k], short_of[k].c_str(), same_graph[k], sides.size(), drift[k]);
   }
+  // ... and to itself at half and double size (the skeleton found anew from the resampled drawing).
+  for (const double factor : {0.5, 2.0}) {
+    const size_t keep = ranked.size();
+    int right = 0, reach = 0;
+    std::string short_of;
+    for (const auto& [key, one] : sides) {
+      const Side other = test::scaled_side(one, factor);
+      const auto [r, n] = score(match_skeletons(one.skeleton, other.skeleton), one, other);
+      right += r, reach += n;
+      if (r < n) short_of += " " + key;
+    }
+    ranked.resize(keep);
+    std::printf("each public drawing onto itself at %g times the size: %d/%d (short:%s)\n", factor, right, reach,
+                short_of.c_str());
+  }
   if (const char* dir = std::getenv("RETARGET2D_ARTIFACTS")) {
     cv::imwrite(std::string(dir) + "/matches.png", contact_sheet(overlays, captions, 3, 700));
     std::printf("overlays: %s/matches.png\n", dir);

@@ -231,6 +231,26 @@ TEST(MatchSkeletons, EveryPublicDrawingMatchesItsMirrorImageAndItselfTurned) {
   }
 }
 
+// A drawing resized matches itself: the same drawing at half and at double size, its skeleton found anew
+// (the graph itself may gain or lose a connection node or a short branch at another size).
+TEST(MatchSkeletons, EveryPublicDrawingMatchesItselfAtHalfAndDoubleSize) {
+  RETARGET2D_SHARED_DATA_OR_SKIP(data);
+  const std::map<std::string, test::Side> sides = test::public_sides(data);
+  for (const double factor : {0.5, 2.0}) {
+    int right = 0, reach = 0;
+    std::string short_of;
+    for (const auto& [key, side] : sides) {
+      const test::Side other = test::scaled_side(side, factor);
+      const auto [r, n] = test::score_match(match_skeletons(side.skeleton, other.skeleton), side, other);
+      right += r, reach += n;
+      if (r < n) short_of += " " + key;
+    }
+    std::cout << factor << " times the size: " << right << "/" << reach << " (short:" << short_of << ")\n";
+    // Measured 130/137 and 129/137 (camel-1, camel-2, cattle-3, cattle-4, deer-4, Sumner's camel).
+    EXPECT_GE(right, 0.9 * reach) << factor;
+  }
+}
+
 // The confidence: on the public pairs, the wrong matches are mostly the low-confidence ones.
 TEST(MatchSkeletons, OnThePublicPairsTheWrongMatchesAreMostlyTheLowConfidenceOnes) {
   RETARGET2D_SHARED_DATA_OR_SKIP(data);

@@ -79,6 +79,16 @@ Side transformed_side(const Side& s, int k) {
   return side_of(mask, marks, picture);
 }
 
+Side scaled_side(const Side& s, double factor) {
+  const int interpolation = factor < 1 ? cv::INTER_AREA : cv::INTER_LINEAR;
+  cv::Mat mask, picture;
+  cv::resize(s.mask, mask, {}, factor, factor, interpolation);
+  if (!s.picture.empty()) cv::resize(s.picture, picture, mask.size(), 0, 0, interpolation);
+  Landmarks marks = s.marks;
+  for (auto& [kind, p] : marks.items) p = (p.array() + 0.5) * factor - 0.5; // pixel centres
+  return side_of(mask, marks, picture);
+}
+
 Side drawn_side(const std::string& animal, unsigned seed) {
   const DrawnCharacter c = draw_character(animal_anatomy(animal, seed), 1000);
   cv::Mat mask;

@@ -48,6 +48,10 @@ Eigen::Vector2d transformed_point(const Eigen::Vector2d& p, int k, int w, int h)
 // skeleton found anew from the transformed mask.
 Side transformed_side(const Side& s, int k);
 
+// The side drawn `factor` times as large: mask and picture resampled (by area when shrinking), landmarks
+// with them, the skeleton found anew.
+Side scaled_side(const Side& s, double factor);
+
 // One of the project's animals drawn 1000 pixels wide with `seed` (0: the canonical character), with its
 // ground-truth tips as landmarks (a hidden tail left out).
 Side drawn_side(const std::string& animal, unsigned seed = 0);

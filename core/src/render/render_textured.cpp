@@ -57,6 +57,22 @@ void paint_from_rim(cv::Mat& bgra, cv::Mat& holes) {
   }
 }
 
+// The mesh's boundary edges (used by one face), each as its face runs it.
+struct BoundaryEdge {
+  int a = 0, b = 0;
+  Eigen::Index face = 0;
+};
+std::vector<BoundaryEdge> boundary_edges(const Eigen::MatrixX3i& F) {
+  std::map<std::pair<int, int>, int> uses;
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) ++uses[std::minmax(F(f, k), F(f, (k + 1) % 3))];
+  std::vector<BoundaryEdge> out;
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (uses[std::minmax(F(f, k), F(f, (k + 1) % 3))] == 1) out.push_back({F(f, k), F(f, (k + 1) % 3), f});
+  return out;
+}
+
 } // namespace
 
 cv::Mat render_textured(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eigen::MatrixX2d& V,
@@ -116,25 +132,16 @@ void fill_small_holes(cv::Mat& bgra, double max_area) {
 }
 
 std::vector<bool> slit_faces(const cv::Mat& texture, const Eigen::MatrixX2d& T, const Eigen::MatrixX3i& F) {
-  // Boundary edges (used by one face), each with the face's orientation: the outside is on its right
-  // for a counter-clockwise face.
-  std::map<std::pair<int, int>, int> uses;
-  for (Eigen::Index f = 0; f < F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int a = F(f, k), b = F(f, (k + 1) % 3);
-      ++uses[{std::min(a, b), std::max(a, b)}];
-    }
+  // Each boundary edge's outward normal, from its face's orientation: the outside is on its right for a
+  // counter-clockwise face.
   std::vector<Eigen::Vector2d> normal(static_cast<size_t>(T.rows()), Eigen::Vector2d::Zero());
-  for (Eigen::Index f = 0; f < F.rows(); ++f) {
-    const Eigen::Vector2d e1 = T.row(F(f, 1)) - T.row(F(f, 0)), e2 = T.row(F(f, 2)) - T.row(F(f, 0));
+  for (const BoundaryEdge& e : boundary_edges(F)) {
+    const Eigen::Vector2d e1 = T.row(F(e.face, 1)) - T.row(F(e.face, 0));
+    const Eigen::Vector2d e2 = T.row(F(e.face, 2)) - T.row(F(e.face, 0));
     const double turn = e1.x() * e2.y() - e1.y() * e2.x() > 0 ? 1 : -1;
-    for (int k = 0; k < 3; ++k) {
-      const int a = F(f, k), b = F(f, (k + 1) % 3);
-      if (uses[{std::min(a, b), std::max(a, b)}] != 1) continue;
-      const Eigen::Vector2d d = T.row(b) - T.row(a);
-      const Eigen::Vector2d out = turn * Eigen::Vector2d(d.y(), -d.x());
-      normal[static_cast<size_t>(a)] += out, normal[static_cast<size_t>(b)] += out;
-    }
+    const Eigen::Vector2d d = T.row(e.b) - T.row(e.a);
+    const Eigen::Vector2d out = turn * Eigen::Vector2d(d.y(), -d.x());
+    normal[static_cast<size_t>(e.a)] += out, normal[static_cast<size_t>(e.b)] += out;
   }
   // A boundary vertex is on a slit when the drawing goes on past it (opaque three pixels out).
   std::vector<bool> slit(static_cast<size_t>(T.rows()), false);
@@ -156,16 +163,9 @@ std::vector<bool> slit_faces(const cv::Mat& texture, const Eigen::MatrixX2d& T, 
 std::vector<std::vector<int>> boundary_along(const cv::Mat& cuts, const Eigen::MatrixX2d& T,
                                             const Eigen::MatrixX3i& F) {
   if (cuts.empty() || cv::countNonZero(cuts) == 0) return {};
-  // The boundary edges as each face runs them: a loop's next vertex after each of its vertices.
-  std::map<std::pair<int, int>, int> uses;
-  for (Eigen::Index f = 0; f < F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) ++uses[{std::min(F(f, k), F(f, (k + 1) % 3)), std::max(F(f, k), F(f, (k + 1) % 3))}];
+  // A boundary loop's next vertex after each of its vertices, as the faces run their edges.
   std::map<int, int> next;
-  for (Eigen::Index f = 0; f < F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int a = F(f, k), b = F(f, (k + 1) % 3);
-      if (uses[{std::min(a, b), std::max(a, b)}] == 1) next[a] = b;
-    }
+  for (const BoundaryEdge& e : boundary_edges(F)) next[e.a] = e.b;
   // On a cut: within two and a half pixels of one at rest (the mesh's boundary runs along a cut's sides).
   cv::Mat near;
   cv::dilate(cuts, near, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));

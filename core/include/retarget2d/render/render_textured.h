@@ -33,7 +33,8 @@ std::vector<bool> slit_faces(const cv::Mat& texture, const Eigen::MatrixX2d& T, 
 // and back down the other.
 //   cuts  CV_8U, nonzero on the cuts, in the pixels T is in (TargetCharacter::flanks)
 //   T     #V by 2 rest positions;  F  #F by 3
-std::vector<std::vector<int>> boundary_along(const cv::Mat& cuts, const Eigen::MatrixX2d& T, const Eigen::MatrixX3i& F);
+std::vector<std::vector<int>> boundary_along(const cv::Mat& cuts, const Eigen::MatrixX2d& T,
+                                            const Eigen::MatrixX3i& F);
 
 // A slit character (target_from_image) drawn: render_textured; the gap each of `gussets` has opened (its
 // stretch of boundary closed across its ends) painted from its rims, as the body the cut-free leg swings

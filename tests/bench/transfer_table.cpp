@@ -3,7 +3,8 @@
 // the reference's joint angles): flipped triangles, mean vertex error (fraction of the height), silhouette
 // IoU against the truth and, for scale, the IoU of the target standing still; matched feet's phase
 // (correlation of their horizontal motion with the reference's) and swing (range ratio). Then
-// self-transfer (each reference onto its own drawing) and, with ../shared/data, the real gallop onto the
+// the six gallops with the targets drawn at 600, 1000 and 1600 pixels, self-transfer (each reference
+// onto its own drawing) and, with ../shared/data, the real gallop onto the
 // cartoon deer and the camel (no truth there: flips, phase and swing only). RETARGET2D_ARTIFACTS=DIR writes
 // a contact sheet per row, RETARGET2D_FIGURES=DIR the two figures of the README, RETARGET2D_NO_SLITS=1
 // measures the targets without leg slits, RETARGET2D_NO_FLANKS=1 without flank cuts. ms/frame includes the scoring.
@@ -174,6 +175,23 @@ int main(int argc, char** argv) {
       write_image(contact_sheet(fig.cells, fig.captions, 8, 200),
                   std::string(dir) + "/transfer-" + animal + "-gallop.png");
     std::printf("figures: %s/transfer-{horse,panther}-gallop.png\n", dir);
+  }
+  // The same gallops with each target drawn at another size (its truth with it): the skeleton found at
+  // each size may differ by a node, the transfer should not.
+  for (const auto& [ref_animal, tgt_animal] : paper_pairs()) {
+    std::printf("%-44s", (ref_animal + "-gallop_to_" + tgt_animal + " at 600/1000/1600 px").c_str());
+    const Sequence reference = test::sequence_of(make_motion(ref_animal, "gallop"));
+    for (const int width : {600, 1000, 1600}) {
+      MotionOptions mo;
+      mo.width = width;
+      const Motion truth = make_motion(tgt_animal, "gallop", mo);
+      const Target t = target_of({truth.character.image, true}, tgt_animal);
+      const Retargeter rt(reference, t.character.mesh.mesh, t.character.skeleton, {}, nullptr, t.character.stems);
+      const Sequence gt = test::sequence_of(truth);
+      const test::TransferScore s = test::score_transfer(rt, &gt);
+      std::printf(" %6.2f%% (%d flipped)", 100 * s.error, s.flipped);
+    }
+    std::printf("\n");
   }
   for (const char* animal : {"horse", "panther", "camel", "cat"})
     for (const char* gait : {"gallop", "walk"}) {

@@ -247,7 +247,9 @@ void flank_cuts(const cv::Mat& mask, const Skeleton& s, const SkeletonGraph& g, 
         double body = 4; // the body's depth above the corner, along the leg's way up
         while (in(mask, pixel(Eigen::Vector2d(corner.x, corner.y) + body * up))) body += 1;
         const double cap = rise(corner) + 0.25 * body;
-        // Breadth first: the fewest steps along the strokes from the outline to each pixel.
+        // Breadth first: the fewest steps along the strokes from the outline to each pixel, within half the
+        // body's depth of the corner (twice the climb), so a stroke running on across the body (a belly's
+        // fur, a far leg's top) is not followed to another leg.
         cv::Mat from(mask.size(), CV_32S, cv::Scalar(-1));
         std::queue<cv::Point> queue;
         for (int dy = -w; dy <= w; ++dy)
@@ -264,7 +266,8 @@ void flank_cuts(const cv::Mat& mask, const Skeleton& s, const SkeletonGraph& g, 
           for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx) {
               const cv::Point m(q.x + dx, q.y + dy);
-              if (in(inner, m) && from.at<int>(m) < 0 && rise(m) <= cap) from.at<int>(m) = key(q), queue.push(m);
+              if (in(inner, m) && from.at<int>(m) < 0 && rise(m) <= cap && cv::norm(m - corner) <= 0.5 * body)
+                from.at<int>(m) = key(q), queue.push(m);
             }
         }
         if (highest.x < 0 || rise(highest) - rise(corner) < 0.5 * (cap - rise(corner))) continue;

@@ -193,41 +193,28 @@ int main(int argc, char** argv) {
               missed.c_str());
   // Invariance on the real drawings: each matched to its own mirror image and to itself turned by 90 and
   // 180 degrees, the skeletons found anew from the flipped or turned masks.
-  {
-    const size_t keep = ranked.size();
-    int right[3] = {0, 0, 0}, reach[3] = {0, 0, 0}, same_graph[3] = {0, 0, 0};
-    double drift[3] = {0, 0, 0};
-    std::string short_of[3];
-    for (const auto& [key, one] : sides)
-      for (int k = 0; k < 3; ++k) {
-        const Side other = test::transformed_side(one, k);
-        const auto [r, n] = score(match_skeletons(one.skeleton, other.skeleton), one, other);
-        right[k] += r, reach[k] += n;
-        if (r < n) short_of[k] += " " + key;
-        const auto [same, d] = skeleton_drift(one, other, k);
-        same_graph[k] += same, drift[k] = std::max(drift[k], d);
-      }
-    ranked.resize(keep);
-    const char* name[3] = {"mirror", "turned 90", "turned 180"};
-    for (int k = 0; k < 3; ++k)
-      std::printf("each public drawing onto itself %s: %d/%d (short:%s); its skeleton found anew has the same node "
-                  "and bone counts on %d of %zu, a node up to %.1f %% of the size from the nearest of the other\n",
-                  name[k], right[k], reach[k], short_of[k].c_str(), same_graph[k], sides.size(), drift[k]);
+  const char* name[3] = {"mirror", "turned 90", "turned 180"};
+  for (int k = 0; k < 3; ++k) {
+    std::map<std::string, Side> copies;
+    int same_graph = 0;
+    double drift = 0;
+    for (const auto& [key, one] : sides) {
+      const Side& other = copies.emplace(key, test::transformed_side(one, k)).first->second;
+      const auto [same, d] = skeleton_drift(one, other, k);
+      same_graph += same, drift = std::max(drift, d);
+    }
+    const test::OntoCopies m = test::match_onto_copies(sides, copies);
+    std::printf("each public drawing onto itself %s: %d/%d (short:%s); its skeleton found anew has the same node "
+                "and bone counts on %d of %zu, a node up to %.1f %% of the size from the nearest of the other\n",
+                name[k], m.right, m.reach, m.short_of.c_str(), same_graph, sides.size(), drift);
   }
   // ... and to itself at half and double size (the skeleton found anew from the resampled drawing).
   for (const double factor : {0.5, 2.0}) {
-    const size_t keep = ranked.size();
-    int right = 0, reach = 0;
-    std::string short_of;
-    for (const auto& [key, one] : sides) {
-      const Side other = test::scaled_side(one, factor);
-      const auto [r, n] = score(match_skeletons(one.skeleton, other.skeleton), one, other);
-      right += r, reach += n;
-      if (r < n) short_of += " " + key;
-    }
-    ranked.resize(keep);
-    std::printf("each public drawing onto itself at %g times the size: %d/%d (short:%s)\n", factor, right, reach,
-                short_of.c_str());
+    std::map<std::string, Side> copies;
+    for (const auto& [key, one] : sides) copies.emplace(key, test::scaled_side(one, factor));
+    const test::OntoCopies m = test::match_onto_copies(sides, copies);
+    std::printf("each public drawing onto itself at %g times the size: %d/%d (short:%s)\n", factor, m.right, m.reach,
+                m.short_of.c_str());
   }
   if (const char* dir = std::getenv("RETARGET2D_ARTIFACTS")) {
     cv::imwrite(std::string(dir) + "/matches.png", contact_sheet(overlays, captions, 3, 700));

@@ -178,9 +178,11 @@ int main(int argc, char** argv) {
   }
   // The same gallops with each target drawn at another size (its truth with it): the skeleton found at
   // each size may differ by a node, the transfer should not.
+  std::map<std::string, Sequence> gallops; // by reference animal
   for (const auto& [ref_animal, tgt_animal] : paper_pairs()) {
     std::printf("%-44s", (ref_animal + "-gallop_to_" + tgt_animal + " at 600/1000/1600 px").c_str());
-    const Sequence reference = test::sequence_of(make_motion(ref_animal, "gallop"));
+    if (!gallops.count(ref_animal)) gallops.emplace(ref_animal, test::sequence_of(make_motion(ref_animal, "gallop")));
+    const Sequence& reference = gallops.at(ref_animal);
     for (const int width : {600, 1000, 1600}) {
       MotionOptions mo;
       mo.width = width;

@@ -217,17 +217,12 @@ TEST(MatchSkeletons, EveryPublicDrawingMatchesItsMirrorImageAndItselfTurned) {
   const char* name[3] = {"mirror", "turned 90", "turned 180"};
   const std::map<std::string, test::Side> sides = test::public_sides(data);
   for (int k = 0; k < 3; ++k) {
-    int right = 0, reach = 0;
-    std::string short_of;
-    for (const auto& [key, side] : sides) {
-      const test::Side other = test::transformed_side(side, k);
-      const auto [r, n] = test::score_match(match_skeletons(side.skeleton, other.skeleton), side, other);
-      right += r, reach += n;
-      if (r < n) short_of += " " + key;
-    }
-    std::cout << name[k] << ": " << right << "/" << reach << " (short:" << short_of << ")\n";
+    std::map<std::string, test::Side> copies;
+    for (const auto& [key, side] : sides) copies.emplace(key, test::transformed_side(side, k));
+    const test::OntoCopies m = test::match_onto_copies(sides, copies);
+    std::cout << name[k] << ": " << m.right << "/" << m.reach << " (short:" << m.short_of << ")\n";
     // Measured 137/137, 134/137 and 131/137 (the turns: the GLID deer, camel-1 at 180 degrees).
-    EXPECT_GE(right, (k == 0 ? 1.0 : 0.95) * reach) << name[k];
+    EXPECT_GE(m.right, (k == 0 ? 1.0 : 0.95) * m.reach) << name[k];
   }
 }
 
@@ -237,17 +232,12 @@ TEST(MatchSkeletons, EveryPublicDrawingMatchesItselfAtHalfAndDoubleSize) {
   RETARGET2D_SHARED_DATA_OR_SKIP(data);
   const std::map<std::string, test::Side> sides = test::public_sides(data);
   for (const double factor : {0.5, 2.0}) {
-    int right = 0, reach = 0;
-    std::string short_of;
-    for (const auto& [key, side] : sides) {
-      const test::Side other = test::scaled_side(side, factor);
-      const auto [r, n] = test::score_match(match_skeletons(side.skeleton, other.skeleton), side, other);
-      right += r, reach += n;
-      if (r < n) short_of += " " + key;
-    }
-    std::cout << factor << " times the size: " << right << "/" << reach << " (short:" << short_of << ")\n";
+    std::map<std::string, test::Side> copies;
+    for (const auto& [key, side] : sides) copies.emplace(key, test::scaled_side(side, factor));
+    const test::OntoCopies m = test::match_onto_copies(sides, copies);
+    std::cout << factor << " times the size: " << m.right << "/" << m.reach << " (short:" << m.short_of << ")\n";
     // Measured 130/137 and 129/137 (camel-1, camel-2, cattle-3, cattle-4, deer-4, Sumner's camel).
-    EXPECT_GE(right, 0.9 * reach) << factor;
+    EXPECT_GE(m.right, 0.9 * m.reach) << factor;
   }
 }
 

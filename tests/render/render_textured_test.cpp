@@ -48,6 +48,14 @@ TEST(RenderTextured, AMovedMeshCarriesItsTextureAndLaterFacesCoverEarlierOnes) {
   EXPECT_GT(both.at<cv::Vec4b>(2, 2)[0], 150); // texture from x ~ 50
 }
 
+void to_matrices(const std::vector<Eigen::RowVector2d>& points, const std::vector<Eigen::RowVector3i>& faces,
+                 Eigen::MatrixX2d& T, Eigen::MatrixX3i& F) {
+  T.resize(static_cast<Eigen::Index>(points.size()), 2);
+  F.resize(static_cast<Eigen::Index>(faces.size()), 3);
+  for (size_t k = 0; k < points.size(); ++k) T.row(static_cast<Eigen::Index>(k)) = points[k];
+  for (size_t k = 0; k < faces.size(); ++k) F.row(static_cast<Eigen::Index>(k)) = faces[k];
+}
+
 // Two blocks of quads side by side (x 10 to 30 and 32 to 52, y 10 to 50) with a 2-pixel cut between
 // them, on a picture opaque over both and the cut.
 struct CutBlocks {
@@ -67,10 +75,7 @@ struct CutBlocks {
           faces.emplace_back(a, a + 1, a + 4), faces.emplace_back(a, a + 4, a + 3);
         }
     }
-    T.resize(static_cast<Eigen::Index>(points.size()), 2);
-    F.resize(static_cast<Eigen::Index>(faces.size()), 3);
-    for (size_t k = 0; k < points.size(); ++k) T.row(static_cast<Eigen::Index>(k)) = points[k];
-    for (size_t k = 0; k < faces.size(); ++k) F.row(static_cast<Eigen::Index>(k)) = faces[k];
+    to_matrices(points, faces, T, F);
     picture = cv::Mat(64, 64, CV_8UC4, cv::Scalar(0, 0, 0, 0));
     cv::rectangle(picture, cv::Rect(10, 10, 42, 40), cv::Scalar(200, 150, 100, 255), cv::FILLED);
   }
@@ -98,10 +103,7 @@ struct NotchedBlock {
         const int a = v[{i, j}], b = v[{i + 1, j}], c = v[{i + 1, j + 1}], d = v[{i, j + 1}];
         faces.emplace_back(a, b, c), faces.emplace_back(a, c, d);
       }
-    T.resize(static_cast<Eigen::Index>(points.size()), 2);
-    F.resize(static_cast<Eigen::Index>(faces.size()), 3);
-    for (size_t k = 0; k < points.size(); ++k) T.row(static_cast<Eigen::Index>(k)) = points[k];
-    for (size_t k = 0; k < faces.size(); ++k) F.row(static_cast<Eigen::Index>(k)) = faces[k];
+    to_matrices(points, faces, T, F);
     picture = cv::Mat(64, 64, CV_8UC4, cv::Scalar(0, 0, 0, 0));
     cv::rectangle(picture, cv::Rect(10, 10, 40, 40), cv::Scalar(200, 150, 100, 255), cv::FILLED);
     cut = cv::Mat::zeros(64, 64, CV_8U);

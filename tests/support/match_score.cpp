@@ -89,6 +89,17 @@ Side scaled_side(const Side& s, double factor) {
   return side_of(mask, marks, picture);
 }
 
+OntoCopies match_onto_copies(const std::map<std::string, Side>& sides, const std::map<std::string, Side>& copies) {
+  OntoCopies out;
+  for (const auto& [key, side] : sides) {
+    const Side& copy = copies.at(key);
+    const auto [r, n] = score_match(match_skeletons(side.skeleton, copy.skeleton), side, copy);
+    out.right += r, out.reach += n;
+    if (r < n) out.short_of += " " + key;
+  }
+  return out;
+}
+
 Side drawn_side(const std::string& animal, unsigned seed) {
   const DrawnCharacter c = draw_character(animal_anatomy(animal, seed), 1000);
   cv::Mat mask;

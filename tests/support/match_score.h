@@ -65,6 +65,14 @@ Side drawn_side(const std::string& animal, unsigned seed = 0);
 std::pair<int, int> score_match(const SkeletonMatch& m, const Side& ref, const Side& tgt,
                                 std::vector<std::pair<double, bool>>* ranked = nullptr);
 
+// Every side matched by the default matcher to its copy in `copies` (the same keys): landmarks right, of
+// those reachable, and the keys of the sides short of all of theirs.
+struct OntoCopies {
+  int right = 0, reach = 0;
+  std::string short_of; // " key key ..."
+};
+OntoCopies match_onto_copies(const std::map<std::string, Side>& sides, const std::map<std::string, Side>& copies);
+
 // How a matcher's confidence ranks the landmarks' pairs (score_match's `ranked`): the chance that a right
 // one's pair is more confident than a wrong one's (0.5: no better than chance, 1: every wrong one below
 // every right one), and how many of the wrong ones lie below the median confidence.

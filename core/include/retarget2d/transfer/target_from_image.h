@@ -15,7 +15,7 @@ struct TargetCharacter {
   ImageMesh mesh;
   Skeleton skeleton;
   std::vector<LegStem> stems;
-  int slit_pixels = 0; // 0 when no legs overlap
+  int slit_pixels = 0; // pixels cut (slits and flank cuts); 0 when nothing is
   cv::Mat flanks;      // CV_8U, the image's size: 255 on the flank cuts (LegSlits::flanks), to draw them closed
   // BGRA, the image's size: the drawing to texture the frames with, transparent off the character (a
   // silhouette on a coloured background, as MPEG-7's white on black, would otherwise bring its background

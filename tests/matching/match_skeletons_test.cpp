@@ -252,7 +252,7 @@ TEST(MatchSkeletons, OnThePublicPairsTheWrongMatchesAreMostlyTheLowConfidenceOne
   ASSERT_GT(c.landmarks, 0);
   std::cout << c.wrong << " wrong of " << c.landmarks << ", " << c.below_median << " below the median confidence; "
             << "right above wrong with probability " << c.probability << "\n";
-  // Measured: 6 wrong of 116, 5 below the median; probability 0.73 (match_table prints the same).
+  // Measured: 6 wrong of 116, 4 below the median; probability 0.69 (match_table prints the same).
   EXPECT_GT(2 * c.below_median, c.wrong);
   EXPECT_GE(c.probability, 0.65);
 }

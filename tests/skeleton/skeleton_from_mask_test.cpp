@@ -19,6 +19,8 @@
 
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <set>
 
 using namespace retarget2d;
 
@@ -185,27 +187,38 @@ TEST(SkeletonFromMask, NodesCarryThicknessAndBonesFollowTheShape) {
   for (const auto& n : s.nodes) EXPECT_GT(n.radius, 0) << "node " << n.id;
 }
 
-TEST(SkeletonFromMask, HalfAndDoubleResolutionGiveNearlyTheSameGraph) {
-  int stable = 0, same = 0;
+// Whether `x` (drawn `wx` pixels wide) is the graph `y` (drawn `wy` wide): every node of x taken to the
+// nearest node of y with its label, in units of the drawings' widths, the map one to one, and x's bones
+// taken onto exactly y's.
+bool same_graph(const Skeleton& x, double wx, const Skeleton& y, double wy) {
+  if (x.nodes.size() != y.nodes.size() || x.bones.size() != y.bones.size()) return false;
+  std::map<int, int> onto;
+  for (const auto& n : x.nodes) {
+    double best = INFINITY;
+    for (const auto& m : y.nodes)
+      if (m.label == n.label && std::hypot(m.x / wy - n.x / wx, m.y / wy - n.y / wx) < best)
+        best = std::hypot(m.x / wy - n.x / wx, m.y / wy - n.y / wx), onto[n.id] = m.id;
+    if (!onto.count(n.id)) return false;
+  }
+  std::set<int> image;
+  for (const auto& [from, to] : onto) image.insert(to);
+  std::set<std::pair<int, int>> bx, by;
+  for (const auto& b : x.bones) bx.insert(std::minmax(onto[b.from], onto[b.to]));
+  for (const auto& b : y.bones) by.insert(std::minmax(b.from, b.to));
+  return image.size() == y.nodes.size() && bx == by;
+}
+
+// Measured: all 8 (5 before knees on upper limb bones went by length and paired legs decided together).
+TEST(SkeletonFromMask, HalfAndDoubleResolutionGiveTheSameGraph) {
   for (const std::string& animal : animal_names()) {
     std::vector<Skeleton> s;
-    for (const int width : {500, 1000, 2000})
+    const std::vector<int> widths{500, 1000, 2000};
+    for (const int width : widths)
       s.push_back(skeleton_from_mask(coverage(draw_character(animal_anatomy(animal), width).image)));
-    auto count = [](const Skeleton& k, char l) {
-      return std::count_if(k.nodes.begin(), k.nodes.end(), [&](const auto& n) { return n.label == l; });
-    };
-    long worst = 0;
-    for (const auto& x : s)
-      for (const auto& y : s)
-        worst = std::max(worst, std::labs(count(x, 'A') - count(y, 'A')) + std::labs(count(x, 'C') - count(y, 'C')) +
-                                    std::labs(count(x, 'E') - count(y, 'E')));
     std::cout << animal << ": " << counts(s[0]) << " | " << counts(s[1]) << " | " << counts(s[2]) << "\n";
-    stable += worst <= 1, same += worst == 0;
-    EXPECT_LE(worst, 2) << animal;
+    EXPECT_TRUE(same_graph(s[0], widths[0], s[1], widths[1])) << animal << " at half size";
+    EXPECT_TRUE(same_graph(s[2], widths[2], s[1], widths[1])) << animal << " at double size";
   }
-  // Measured: all 8 within 1 node, 5 identical (the issue asks for all 8 identical; see the README).
-  EXPECT_GE(stable, 8) << "characters whose node counts differ by 1 or less across half, full and double size";
-  EXPECT_GE(same, 5) << "characters with the same node counts at half, full and double size";
 }
 
 TEST(SkeletonFromMask, AMirroredOrTurnedDrawingGetsItsSkeletonMirroredOrTurned) {

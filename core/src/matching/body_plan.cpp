@@ -36,11 +36,14 @@ BodyPlan body_plan(const Skeleton& s) {
     if (b.radius.size() > 0) R = std::max(R, b.radius.maxCoeff());
 
   // One end of the skeleton seen from a candidate trunk: where its path reaches the trunk (attach, and the
-  // node after it on the way to the end), how long and how thick that path is, and where the end lies.
+  // node after it on the way to the end), how long and how thick that path is, and where the end lies;
+  // `pivot`, the first node on the way that could end a trunk (a junction, a sharp bend) or else the end
+  // itself.
   struct Limb {
-    int end = 0, attach = 0, first = 0;
+    int end = 0, attach = 0, first = 0, pivot = 0;
     double length = 0, r = 0;
   };
+  std::vector<bool> pivots(static_cast<size_t>(N), false); // the candidate trunks' ends, below
   auto limbs_of = [&](const std::vector<int>& trunk) {
     std::vector<bool> on(static_cast<size_t>(N), false);
     for (const int t : trunk) on[static_cast<size_t>(t)] = true;
@@ -57,13 +60,14 @@ BodyPlan body_plan(const Skeleton& s) {
           attach = t;
       if (attach < 0) continue;
       const int first = prev[static_cast<size_t>(attach)];
-      Limb l{e, attach, first >= 0 ? first : e, dist[static_cast<size_t>(attach)], 0};
+      Limb l{e, attach, first >= 0 ? first : e, attach, dist[static_cast<size_t>(attach)], 0};
       double weighted = 0;
       for (int n = attach; n != e && n >= 0;) {
         // walk back towards e along the shortest-path tree rooted at e
         const int p = prev[static_cast<size_t>(n)];
         for (const Link& k : g.next[static_cast<size_t>(n)])
           if (k.to == p) weighted += k.length * g.bone_r[static_cast<size_t>(k.bone)];
+        if (l.pivot == attach && p >= 0 && (p == e || pivots[static_cast<size_t>(p)])) l.pivot = p;
         n = p;
       }
       l.r = l.length > 0 ? weighted / l.length : 0;
@@ -90,6 +94,7 @@ BodyPlan body_plan(const Skeleton& s) {
     junctions.clear();
     for (int n = 0; n < N; ++n) junctions.push_back(n);
   }
+  for (const int n : junctions) pivots[static_cast<size_t>(n)] = true;
   double size = 1;
   {
     double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
@@ -107,7 +112,9 @@ BodyPlan body_plan(const Skeleton& s) {
   // from hip to shoulder, no further and no shorter: it pays two points per trunk length that reaches past
   // the last legs (a neck or tail taken into it), and a point at each end whose feet leave it heading on
   // along the trunk (within 45 degrees: the trunk stopped at a hump's junction short of the hip, or at
-  // the middle of a stubby body). Upright drawings (image y down) win near-ties.
+  // the middle of a stubby body), towards both the next node and the next pivot: the next node alone may
+  // be a knee close by on one drawing and a fetlock far down on another, and a hind leg stretched back
+  // heads on towards its foot. Upright drawings (image y down) win near-ties.
   struct Candidate {
     double score = -INFINITY;
     std::vector<int> trunk;
@@ -144,8 +151,11 @@ BodyPlan body_plan(const Skeleton& s) {
       const double x = (at(s, l.attach) - a).dot(u) / L;
       (x < 0.5 ? at_a : at_b) += 1;
       first_leg = std::min(first_leg, x), last_leg = std::max(last_leg, x);
-      const Eigen::Vector2d step = at(s, l.first) - at(s, l.attach);
-      const bool runs_on = step.norm() > 0 && (x < 0.5 ? -1.0 : 1.0) * step.dot(u) / step.norm() > std::cos(M_PI / 4);
+      auto heads_on = [&](int to) {
+        const Eigen::Vector2d step = at(s, to) - at(s, l.attach);
+        return step.norm() > 0 && (x < 0.5 ? -1.0 : 1.0) * step.dot(u) / step.norm() > std::cos(M_PI / 4);
+      };
+      const bool runs_on = heads_on(l.first) && heads_on(l.pivot);
       runs[x < 0.5 ? 0 : 1].emplace_back(down.dot(reach), runs_on);
     }
     // Only the feet, the two legs that drop furthest at an end, say where the trunk ends (a tail hanging

@@ -534,36 +534,53 @@ void split_at_bends(Graph& g, double bend, double circle) {
   }
 }
 
-// Splits each end branch (a limb) where its thickness profile kinks: a straight leg still narrows at the
-// knee, from a tapering forearm to an even cannon. r(s) along the bone is fitted by two lines meeting at
-// the best breakpoint; when their slopes (dimensionless: r per unit of length) differ by more than
-// `kink` on the tip's bone, or the bone is longer than `limb` times its median r (a limb has a knee even
-// where it is drawn straight and even), or its length in those and its kink in `kink`s add up to two, a
-// connection node goes there. No cut inside a node's label circle.
-void split_at_kinks(Graph& g, double kink, double limb, double circle) {
+// Splits each end branch (a limb) at its knee, where its thickness profile kinks: a straight leg still
+// narrows at the knee, from a tapering forearm to an even cannon. r(s) along a bone is fitted by two lines
+// meeting at the best breakpoint, and a connection node goes there when the bone is a long one for its
+// thickness or its profile kinks. On the chain's last bone: when the two slopes (dimensionless, r per unit
+// of length) differ by more than `kink`, or the bone, from where it leaves the body, is longer than `limb`
+// times its median r (a limb drawn straight and even still has a knee). On a bone above a connection node
+// (a thigh above a hock, a tail above its bend): when it is longer, end to end, than `upper` times its
+// median r. No cut inside a node's label circle.
+void split_at_kinks(Graph& g, double kink, double limb, double upper, double circle) {
   // Every bone of an end chain (from a junction through connection nodes to an end), each oriented away
   // from the junction: the bend split may already have cut a limb at its fetlock or hock, leaving the
   // long bone above it, where the knee is, no longer an end branch.
   struct Limb {
-    int bone, up; // the node it leaves towards the tip
-    bool tip;     // the chain's last bone
+    int bone, up;      // the node it leaves towards the tip
+    bool tip;          // the chain's last bone
+    int chain, depth;  // which end chain, and the bone's place in it counted from the junction
+    size_t at = 0;     // the knee's place on the path from `up`, 0 for none
+    double score = 0;  // over 1: a knee
   };
   std::vector<Limb> limbs;
+  struct Chain {
+    int root, bones;
+    double length;
+  };
+  std::vector<Chain> chains;
   for (size_t n = 0; n < g.nodes.size(); ++n) {
     if (!g.nodes[n].alive || g.degree(static_cast<int>(n)) != 1) continue;
-    int at = static_cast<int>(n), bone = g.at(at)[0];
+    const size_t first = limbs.size();
+    const int id = static_cast<int>(chains.size());
+    int at = static_cast<int>(n), bone = g.at(at)[0], up = at;
+    double length = 0;
     for (size_t steps = 0; steps < g.bones.size(); ++steps) {
-      const int up = g.bones[bone].a == at ? g.bones[bone].b : g.bones[bone].a;
+      up = g.bones[bone].a == at ? g.bones[bone].b : g.bones[bone].a;
       if (up == static_cast<int>(n)) break; // a lone loop
-      limbs.push_back({bone, up, at == static_cast<int>(n)});
+      limbs.push_back({bone, up, at == static_cast<int>(n), id, 0});
+      length += Graph::length(g.bones[bone]);
       const auto next = g.at(up);
       if (next.size() != 2 || g.degree(up) != 2) break;
       bone = next[0] == bone ? next[1] : next[0], at = up;
     }
+    const int count = static_cast<int>(limbs.size() - first);
+    for (size_t k = first; k < limbs.size(); ++k) limbs[k].depth = count - 1 - static_cast<int>(k - first);
+    chains.push_back({up, count, length});
   }
-  for (const auto& [i, up, tip] : limbs) {
-    if (!g.bones[i].alive || g.bones[i].a == g.bones[i].b) continue;
-    const Graph::Bone b = g.from(i, up);
+  for (auto& l : limbs) {
+    if (!g.bones[l.bone].alive || g.bones[l.bone].a == g.bones[l.bone].b) continue;
+    const Graph::Bone b = g.from(l.bone, l.up);
     const size_t m = b.path.size();
     std::vector<double> arc(m, 0.0);
     for (size_t k = 1; k < m; ++k) arc[k] = arc[k - 1] + (b.path[k] - b.path[k - 1]).norm();
@@ -579,11 +596,15 @@ void split_at_kinks(Graph& g, double kink, double limb, double circle) {
     while (lo + 1 < m && b.r[lo] > 1.3 * median) ++lo;
     // Least-squares line through (arc, r) over [from, to): slope and squared residual. The straight run to
     // the outline carries no thickness; with `cap`, neither do the points inside a rounded tip's cap
-    // (within their own radius of the end), where the radius shrinks into the tip.
+    // (within their own radius of the end), where the radius shrinks into the tip; on a bone above a
+    // connection node, neither do the points inside that node's label circle, where r swells into the bend
+    // (a longer stretch of it at one size of a drawing moved the best breakpoint from the knee to the wrist).
+    const double ra = circle * g.nodes[b.a].r, rb = circle * g.nodes[b.b].r;
     auto fit = [&](size_t from, size_t to, double& slope, bool cap) {
       double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
       for (size_t k = from; k < to; ++k) {
-        if (b.r[k] <= 0 || (cap && arc.back() - arc[k] < 1.2 * b.r[k])) continue;
+        if (b.r[k] <= 0 || (cap && arc.back() - arc[k] < 1.2 * b.r[k]) || (!l.tip && arc.back() - arc[k] < rb))
+          continue;
         n += 1, sx += arc[k], sy += b.r[k], sxx += arc[k] * arc[k], sxy += arc[k] * b.r[k], syy += b.r[k] * b.r[k];
       }
       if (n < 3 || n * sxx - sx * sx <= 0) return std::numeric_limits<double>::infinity();
@@ -591,7 +612,6 @@ void split_at_kinks(Graph& g, double kink, double limb, double circle) {
       const double icpt = (sy - slope * sx) / n;
       return syy - 2 * slope * sxy - 2 * icpt * sy + slope * slope * sxx + 2 * slope * icpt * sx + n * icpt * icpt;
     };
-    const double ra = circle * g.nodes[b.a].r, rb = circle * g.nodes[b.b].r;
     double best = INFINITY;
     size_t at = 0;
     for (size_t k = lo + 2; k + 2 < m; ++k) {
@@ -601,25 +621,49 @@ void split_at_kinks(Graph& g, double kink, double limb, double circle) {
       const double e = fit(lo, k + 1, s1, false) + fit(k, m, s2, false);
       if (e < best) best = e, at = k;
     }
+    l.at = at;
+    // Above a fetlock or hock a kink is more often the thickness of a tail or a neck wavering, or where the
+    // thigh leaves the body: a smooth descent whose measured kink swung by half its value from one size of
+    // a drawing to another, while a bone's length for its thickness holds to a few percent.
+    if (!l.tip) {
+      l.score = arc.back() / (upper * median);
+      continue;
+    }
     // The kink's strength leaves the cap out: how deep the medial axis reaches into a cap depends on the
     // resolution, and its shrinking radius would read as the strongest kink of all (a knee in a tail or
     // an antler tine at one size only). Where the knee goes still uses every point.
     double s1 = 0, s2 = 0;
     const bool both = at > 0 && std::isfinite(fit(lo, at + 1, s1, true)) && std::isfinite(fit(at, m, s2, true));
     const double slopes = both ? std::abs(s1 - s2) : 0;
-    // Above a fetlock or hock a kink alone is more often the thickness of a tail or a neck wavering: there
-    // a long bone has a knee however weak its kink, and a shorter one a kink the stronger the shorter it
-    // is, length (in `limb` medians) and kink (in `kink`s) adding up to two. Either test alone left the
-    // panther's upper foreleg, 0.96 to 1.1 `limb`s long with a kink of 1.1 to 1.4 `kink`s, with an elbow
-    // at some sizes of the drawing and not at others.
-    const double reach = (arc.back() - arc[lo]) / (limb * median);
-    const bool knee = reach > 1 || reach + slopes / kink > 2 || (tip && slopes > kink);
-    if (at == 0 || !knee) continue;
-    g.bones[i].alive = false;
+    l.score = std::max((arc.back() - arc[lo]) / (limb * median), slopes / kink);
+  }
+  // A pair of legs is one limb drawn twice, near and far: its bones decide together, on the mean of their
+  // scores. One measure alone sits near its threshold on some limbs, and there a drawing at half or double
+  // size got a knee on one side of it and not on the other. Siblings leave the same junction, have as
+  // many bones and lengths within a factor of 1.5; each chain pairs with its closest such in length.
+  std::vector<int> sibling(chains.size(), -1);
+  std::vector<double> apart(chains.size(), std::log(1.5));
+  for (size_t c = 0; c < chains.size(); ++c)
+    for (size_t d = 0; d < chains.size(); ++d) {
+      const double off = std::abs(std::log(chains[d].length / chains[c].length));
+      if (d == c || chains[d].root != chains[c].root || chains[d].bones != chains[c].bones || off > apart[c]) continue;
+      sibling[c] = static_cast<int>(d), apart[c] = off;
+    }
+  std::map<std::pair<int, int>, double> score;
+  for (const auto& l : limbs) score[{l.chain, l.depth}] = l.score;
+  for (const auto& l : limbs) {
+    if (l.at == 0 || !g.bones[l.bone].alive) continue;
+    double mean = l.score;
+    const int s = sibling[l.chain];
+    if (s >= 0 && sibling[s] == l.chain && score.count({s, l.depth})) mean = (l.score + score[{s, l.depth}]) / 2;
+    if (mean <= 1) continue;
+    const Graph::Bone b = g.from(l.bone, l.up);
+    g.bones[l.bone].alive = false;
     const int c = static_cast<int>(g.nodes.size());
-    g.nodes.push_back({b.path[at], b.r[at], true});
-    g.bones.push_back({b.a, c, {b.path.begin(), b.path.begin() + at + 1}, {b.r.begin(), b.r.begin() + at + 1}, true});
-    g.bones.push_back({c, b.b, {b.path.begin() + at, b.path.end()}, {b.r.begin() + at, b.r.end()}, true});
+    g.nodes.push_back({b.path[l.at], b.r[l.at], true});
+    g.bones.push_back(
+        {b.a, c, {b.path.begin(), b.path.begin() + l.at + 1}, {b.r.begin(), b.r.begin() + l.at + 1}, true});
+    g.bones.push_back({c, b.b, {b.path.begin() + l.at, b.path.end()}, {b.r.begin() + l.at, b.r.end()}, true});
   }
 }
 
@@ -755,7 +799,8 @@ Skeleton skeleton_from_mask(const cv::Mat& input, const SkeletonOptions& o) {
   prune_spurs(g, o);
   prune_by_area(g, mask.size(), o.area);
   split_at_bends(g, o.bend, o.circle);
-  split_at_kinks(g, o.kink > 0 ? o.kink : INFINITY, o.limb > 0 ? o.limb : INFINITY, o.circle);
+  split_at_kinks(g, o.kink > 0 ? o.kink : INFINITY, o.limb > 0 ? o.limb : INFINITY, o.upper > 0 ? o.upper : INFINITY,
+                 o.circle);
 
   // Back to the input's pixels.
   Skeleton s;

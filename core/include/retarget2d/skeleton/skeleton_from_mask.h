@@ -40,6 +40,10 @@ struct SkeletonOptions {
   // shorter one there earns it when its length in these and its kink in `kink`s add up to two. 0 turns it
   // off.
   double limb = 6;
+  // A bone above a connection node on an end chain (a thigh above a hock, an upper tail above its bend)
+  // longer, end to end, than this many times its median r gets a connection node at its best thickness
+  // breakpoint. 0 turns it off.
+  double upper = 5;
   // The label circle: this many r around a node (method 2.1).
   double circle = 1.5;
   // Boundary samples: one every this fraction of the shape's size (longer side of its bounding box).

@@ -195,9 +195,10 @@ bool same_graph(const Skeleton& x, double wx, const Skeleton& y, double wy) {
   std::map<int, int> onto;
   for (const auto& n : x.nodes) {
     double best = INFINITY;
-    for (const auto& m : y.nodes)
-      if (m.label == n.label && std::hypot(m.x / wy - n.x / wx, m.y / wy - n.y / wx) < best)
-        best = std::hypot(m.x / wy - n.x / wx, m.y / wy - n.y / wx), onto[n.id] = m.id;
+    for (const auto& m : y.nodes) {
+      const double d = std::hypot(m.x / wy - n.x / wx, m.y / wy - n.y / wx);
+      if (m.label == n.label && d < best) best = d, onto[n.id] = m.id;
+    }
     if (!onto.count(n.id)) return false;
   }
   std::set<int> image;

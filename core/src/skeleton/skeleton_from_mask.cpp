@@ -549,13 +549,14 @@ void split_at_kinks(Graph& g, double kink, double limb, double upper, double cir
   struct Limb {
     int bone, up;      // the node it leaves towards the tip
     bool tip;          // the chain's last bone
-    int chain, depth;  // which end chain, and the bone's place in it counted from the junction
+    int chain;         // which end chain
     size_t at = 0;     // the knee's place on the path from `up`, 0 for none
     double score = 0;  // over 1: a knee
   };
   std::vector<Limb> limbs;
   struct Chain {
-    int root, bones;
+    int root;            // the junction it leaves
+    size_t first, bones; // its bones in `limbs`, tip first
     double length;
   };
   std::vector<Chain> chains;
@@ -568,15 +569,13 @@ void split_at_kinks(Graph& g, double kink, double limb, double upper, double cir
     for (size_t steps = 0; steps < g.bones.size(); ++steps) {
       up = g.bones[bone].a == at ? g.bones[bone].b : g.bones[bone].a;
       if (up == static_cast<int>(n)) break; // a lone loop
-      limbs.push_back({bone, up, at == static_cast<int>(n), id, 0});
+      limbs.push_back({bone, up, at == static_cast<int>(n), id});
       length += Graph::length(g.bones[bone]);
       const auto next = g.at(up);
       if (next.size() != 2 || g.degree(up) != 2) break;
       bone = next[0] == bone ? next[1] : next[0], at = up;
     }
-    const int count = static_cast<int>(limbs.size() - first);
-    for (size_t k = first; k < limbs.size(); ++k) limbs[k].depth = count - 1 - static_cast<int>(k - first);
-    chains.push_back({up, count, length});
+    chains.push_back({up, first, limbs.size() - first, length});
   }
   for (auto& l : limbs) {
     if (!g.bones[l.bone].alive || g.bones[l.bone].a == g.bones[l.bone].b) continue;
@@ -649,13 +648,14 @@ void split_at_kinks(Graph& g, double kink, double limb, double upper, double cir
       if (d == c || chains[d].root != chains[c].root || chains[d].bones != chains[c].bones || off > apart[c]) continue;
       sibling[c] = static_cast<int>(d), apart[c] = off;
     }
-  std::map<std::pair<int, int>, double> score;
-  for (const auto& l : limbs) score[{l.chain, l.depth}] = l.score;
-  for (const auto& l : limbs) {
+  for (size_t i = 0; i < limbs.size(); ++i) {
+    const Limb& l = limbs[i];
     if (l.at == 0 || !g.bones[l.bone].alive) continue;
     double mean = l.score;
-    const int s = sibling[l.chain];
-    if (s >= 0 && sibling[s] == l.chain && score.count({s, l.depth})) mean = (l.score + score[{s, l.depth}]) / 2;
+    const auto own = static_cast<size_t>(l.chain);
+    const int s = sibling[own];
+    if (s >= 0 && sibling[static_cast<size_t>(s)] == l.chain) // the bone in the same place on the sibling
+      mean = (l.score + limbs[chains[static_cast<size_t>(s)].first + i - chains[own].first].score) / 2;
     if (mean <= 1) continue;
     const Graph::Bone b = g.from(l.bone, l.up);
     g.bones[l.bone].alive = false;

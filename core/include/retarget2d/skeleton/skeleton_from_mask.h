@@ -34,11 +34,9 @@ struct SkeletonOptions {
   // A limb whose thickness profile changes slope by more than this (r per unit length) gets a connection
   // node there: the knee of a straight leg. 0 turns it off.
   double kink = 0.08;
-  // A bone between a junction and an end (the end branch, or a bone above a connection node on it) longer
-  // than this many times its median r (past where it leaves the body) gets a connection node at its best
-  // thickness breakpoint even when the kink is weak: a limb drawn straight and even still has a knee. A
-  // shorter one there earns it when its length in these and its kink in `kink`s add up to two. 0 turns it
-  // off.
+  // An end chain's last bone (down to its end) longer than this many times its median r, past where it
+  // leaves the body, gets a connection node at its best thickness breakpoint even when the kink is weak:
+  // a limb drawn straight and even still has a knee. 0 turns it off.
   double limb = 6;
   // A bone above a connection node on an end chain (a thigh above a hock, an upper tail above its bend)
   // longer, end to end, than this many times its median r gets a connection node at its best thickness

@@ -47,12 +47,17 @@ Truth truth(const std::string& dir) {
   }
   for (size_t n = 0; n < t.base.size(); ++n) {
     if (next[n].size() < 2 || hidden.count(t.names[n])) continue;
-    double lo = INFINITY, hi = -INFINITY;
-    for (const auto& f : t.frames) {
+    // The angle between the joint's first two bones, relative to the first frame's (a straight joint's
+    // angle is near 180 degrees and would wrap).
+    double lo = 0, hi = 0, first = 0;
+    for (size_t k = 0; k < t.frames.size(); ++k) {
+      const auto& f = t.frames[k];
       const Eigen::Vector2d a = f[static_cast<size_t>(next[n][0])] - f[n],
                             b = f[static_cast<size_t>(next[n][1])] - f[n];
       const double angle = std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b)) * 180 / M_PI;
-      lo = std::min(lo, angle), hi = std::max(hi, angle);
+      if (k == 0) first = angle;
+      const double turn = std::remainder(angle - first, 360.0);
+      lo = std::min(lo, turn), hi = std::max(hi, turn);
     }
     if (hi - lo >= 10) t.bending.push_back(static_cast<int>(n));
   }
@@ -116,7 +121,8 @@ TEST(MotionJoints, TheProjectsMotionsFindTheirBendingJoints) {
     bending += static_cast<int>(t.bending.size()), found += here;
   }
   std::cout << "bending joints found " << found << "/" << bending << "\n";
-  // Measured: 80/94. The near shoulder is nearly always missed: shoulder blade and upper arm move as one part.
+  // Measured: 77/90 (80/94 while the bend was read without unwrapping: the walks' fetlocks, 9 degrees,
+  // counted as 358). The near shoulder is nearly always missed: shoulder blade and upper arm move as one part.
   EXPECT_GE(found, 0.8 * bending);
 }
 

@@ -43,6 +43,7 @@ add_library(retarget2d_core
   src/motion/deformation_gradients.cpp
   src/motion/motion_distance.cpp
   src/motion/rigid_parts.cpp
+  src/motion/hinged_parts.cpp
   src/motion/part_motions.cpp
   src/motion/part_borders.cpp
   src/motion/corrected_skeleton.cpp

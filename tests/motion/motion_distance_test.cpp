@@ -1,5 +1,6 @@
 #include "retarget2d/mesh/cotan_laplacian.h"
 #include "retarget2d/motion/deformation_gradients.h"
+#include "retarget2d/motion/hinged_parts.h"
 #include "retarget2d/motion/motion_distance.h"
 #include "retarget2d/motion/part_borders.h"
 #include "retarget2d/motion/part_motions.h"
@@ -122,4 +123,51 @@ TEST(PartMotions, KabschRecoversARigidMotion) {
   ASSERT_EQ(m.size(), 1u);
   EXPECT_LT((m[0].R - R).norm(), 1e-12);
   EXPECT_LT((m[0].t - Eigen::Vector2d(3, 4)).norm(), 1e-9);
+}
+
+// A part that region merging left whole although it bends (the strip turning 8 degrees either way, blended
+// over a third of its length): cut once, across the bone, at the hinge; a rigidly moving strip is not cut,
+// nor one without a junction.
+TEST(HingedParts, APartThatBendsIsCutAtItsHinge) {
+  Sequence s = strip();
+  Eigen::MatrixX2d V0;
+  Eigen::MatrixX3i F;
+  mesh_to_matrices(s.base, V0, F);
+  Skeleton skeleton; // a junction at the strip's left end (only a part holding one is tried), a bone along it
+  skeleton.nodes = {{0, 1, 10, 'A', 10}, {1, 99, 10, 'E', 10}};
+  skeleton.bones.push_back({0, 0, 1, Eigen::MatrixX2d(99, 2), Eigen::VectorXd::Constant(99, 10)});
+  for (int k = 0; k < 99; ++k) skeleton.bones[0].path.row(k) << 1 + k, 10;
+  auto blended = [&](double angle) {
+    Eigen::MatrixX2d out = V0;
+    for (Eigen::Index v = 0; v < V0.rows(); ++v) {
+      const double w = std::clamp((V0(v, 0) - 35) / 30, 0.0, 1.0);
+      const Eigen::Vector2d d = V0.row(v).transpose() - Eigen::Vector2d(50, 10);
+      out.row(v) = (Eigen::Vector2d(50, 10) + Eigen::Rotation2Dd(w * angle) * d).transpose();
+    }
+    return out;
+  };
+  std::vector<Eigen::MatrixX2d> frames;
+  for (int t = 0; t < 8; ++t) frames.push_back(blended(0.14 * std::sin(t * M_PI / 4)));
+  const std::vector<bool> used(frames.size(), true);
+  const Eigen::VectorXi whole = Eigen::VectorXi::Zero(F.rows());
+  const Eigen::VectorXi cut = hinged_parts(V0, F, whole, frames, used, skeleton);
+  ASSERT_EQ(cut.maxCoeff(), 1);
+  // Every face left of x = 40 on one side and right of x = 60 on the other.
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    const double x = (V0(F(f, 0), 0) + V0(F(f, 1), 0) + V0(F(f, 2), 0)) / 3;
+    if (x < 40) {
+      EXPECT_EQ(cut(f), cut(0));
+    }
+    if (x > 60) {
+      EXPECT_NE(cut(f), cut(0));
+    }
+  }
+
+  std::vector<Eigen::MatrixX2d> rigid;
+  for (int t = 0; t < 8; ++t)
+    rigid.push_back((V0 * Eigen::Rotation2Dd(0.2 * t).toRotationMatrix().transpose()).rowwise() +
+                    Eigen::RowVector2d(t, 0));
+  EXPECT_EQ(hinged_parts(V0, F, whole, rigid, used, skeleton).maxCoeff(), 0);
+  skeleton.nodes[0].label = 'E';
+  EXPECT_EQ(hinged_parts(V0, F, whole, frames, used, skeleton).maxCoeff(), 0);
 }

@@ -121,8 +121,8 @@ TEST(MotionJoints, TheProjectsMotionsFindTheirBendingJoints) {
     bending += static_cast<int>(t.bending.size()), found += here;
   }
   std::cout << "bending joints found " << found << "/" << bending << "\n";
-  // Measured: 77/90 (80/94 while the bend was read without unwrapping: the walks' fetlocks, 9 degrees,
-  // counted as 358). The near shoulder is nearly always missed: shoulder blade and upper arm move as one part.
+  // Measured: 84/90 (77/90 before the hinged parts; 80/94 while the bend was read without unwrapping: the
+  // walks' fetlocks, 9 degrees, counted as 358).
   EXPECT_GE(found, 0.8 * bending);
 }
 

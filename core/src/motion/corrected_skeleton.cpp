@@ -4,23 +4,41 @@
 #include <limits>
 
 namespace retarget2d {
+namespace {
 
-CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector<PartBorder>& borders, double reach) {
+// Whether segment p0-p1 crosses segment q0-q1.
+bool crosses(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::Vector2d& q0, const Eigen::Vector2d& q1) {
+  const auto side = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+    const Eigen::Vector2d u = b - a, v = c - a;
+    return u.x() * v.y() - u.y() * v.x();
+  };
+  return side(p0, p1, q0) * side(p0, p1, q1) <= 0 && side(q0, q1, p0) * side(q0, q1, p1) <= 0;
+}
+
+} // namespace
+
+CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector<PartBorder>& borders,
+                                     const Eigen::VectorXd& areas, double reach, double band) {
   CorrectedSkeleton out{skeleton, std::vector<int>(skeleton.nodes.size(), -1)};
   Skeleton& s = out.skeleton;
   std::vector<bool> taken(borders.size(), false);
   auto radius = [&](double r, const PartBorder& b) { return r > 0 ? r : b.thickness / 2; };
+  // The part two borders share, or -1.
   const auto shared_part = [&](size_t j, size_t k) {
     const PartBorder &x = borders[j], &y = borders[k];
-    return x.a == y.a || x.a == y.b || x.b == y.a || x.b == y.b;
+    return x.a == y.a || x.a == y.b ? x.a : x.b == y.a || x.b == y.b ? x.b : -1;
   };
   // A joint found twice (a thin band of faces between two parts has a border on each side, both sharing
-  // the band) is taken once. Borders of other parts nearby are other joints: where a near and a far leg
-  // part, each has its elbow within the junction's radius.
+  // the band) is taken once. A shared part of a limb's full width (a shoulder blade between the trunk and
+  // the upper arm) is no band, and borders of other parts nearby are other joints: where a near and a far
+  // leg part, each has its elbow within the junction's radius.
   auto take = [&](size_t j, double r) {
-    for (size_t k = 0; k < borders.size(); ++k)
-      if (shared_part(j, k) && (borders[k].point - borders[j].point).norm() <= std::max(r, borders[j].thickness))
+    for (size_t k = 0; k < borders.size(); ++k) {
+      const int p = shared_part(j, k);
+      if (p >= 0 && areas(p) <= band * borders[j].thickness * borders[j].thickness &&
+          (borders[k].point - borders[j].point).norm() <= std::max(r, borders[j].thickness))
         taken[k] = true;
+    }
     taken[j] = true;
   };
 
@@ -36,7 +54,12 @@ CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector
     for (size_t j = 0; j < borders.size(); ++j) {
       if (!borders[j].joint) continue;
       const double d = (borders[j].point - p).norm();
-      if (d <= reach * radius(s.nodes[n].radius, borders[j])) candidates.push_back({d, n, j});
+      // A junction leaves a joint nearer another junction to that one: two junctions never meet on one spot.
+      bool nearer = false;
+      for (size_t m = 0; m < s.nodes.size() && !nearer && s.nodes[n].label == 'A'; ++m)
+        nearer = m != n && s.nodes[m].label == 'A' &&
+                 (borders[j].point - Eigen::Vector2d(s.nodes[m].x, s.nodes[m].y)).norm() < d;
+      if (!nearer && d <= reach * radius(s.nodes[n].radius, borders[j])) candidates.push_back({d, n, j});
     }
   }
   std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.d < b.d; });
@@ -65,10 +88,18 @@ CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector
     Eigen::Index at = 0;
     for (size_t i = 0; i < s.bones.size(); ++i) {
       const auto& b = s.bones[i];
+      // A bone the border crosses takes a joint within its full reach, one that passes beside the border
+      // only within half of it (a joint turning 10 degrees on the belly is not one of the spine's).
+      bool crossed = false;
+      const Eigen::MatrixX4d& g = borders[j].segments;
+      for (Eigen::Index k = 0; k + 1 < b.path.rows() && !crossed; ++k)
+        for (Eigen::Index e = 0; e < g.rows() && !crossed; ++e)
+          crossed = crosses(b.path.row(k).transpose(), b.path.row(k + 1).transpose(), g.block<1, 2>(e, 0).transpose(),
+                            g.block<1, 2>(e, 2).transpose());
       for (Eigen::Index k = 1; k + 1 < b.path.rows(); ++k) {
         const double d = (b.path.row(k).transpose() - q).norm();
         const double r = b.radius.size() == b.path.rows() && b.radius(k) > 0 ? b.radius(k) : borders[j].thickness / 2;
-        if (d <= reach * r && d < best) best = d, bone = i, at = k;
+        if (d <= (crossed ? reach : 0.5 * reach) * r && d < best) best = d, bone = i, at = k;
       }
     }
     if (!std::isfinite(best)) continue;
@@ -82,7 +113,7 @@ CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector
       while (s.nodes[e].id != id) ++e;
       const double d = (Eigen::Vector2d(s.nodes[e].x, s.nodes[e].y) - q).norm();
       const int k = out.joint[e];
-      return d < 0.5 * r || (d < r && (k < 0 || shared_part(j, static_cast<size_t>(k))));
+      return d < 0.5 * r || (d < r && (k < 0 || shared_part(j, static_cast<size_t>(k)) >= 0));
     };
     if (at_end(old.from) || at_end(old.to)) continue;
     Skeleton::Node c{static_cast<int>(s.nodes.size()), q.x(), q.y(), 'C', r};

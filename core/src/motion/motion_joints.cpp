@@ -2,6 +2,7 @@
 
 #include "retarget2d/mesh/cotan_laplacian.h"
 #include "retarget2d/mesh/mesh_mask.h"
+#include "retarget2d/motion/hinged_parts.h"
 #include "retarget2d/motion/part_motions.h"
 #include "retarget2d/motion/skeleton_tracks.h"
 
@@ -17,16 +18,6 @@ MotionJoints motion_joints(const Sequence& sequence, const MotionJointsOptions& 
   Eigen::MatrixX2d V0;
   Eigen::MatrixX3i F;
   mesh_to_matrices(sequence.base, V0, F);
-  out.parts = rigid_parts(signed_areas(V0, F).cwiseAbs(), out.distance.edges, out.distance.D, o.parts);
-  // Every part's rigid motion in every frame: the hinges use the frames the mesh can follow, the tracks
-  // every frame.
-  const auto members = part_vertices(F, out.parts, V0.rows());
-  std::vector<std::vector<Rigid2>> motions, followed;
-  for (size_t t = 0; t < sequence.frames.size(); ++t) {
-    motions.push_back(part_motions(V0, members, sequence.frames[t]));
-    if (out.distance.frame_used[t]) followed.push_back(motions.back());
-  }
-  out.borders = part_borders(sequence.base, out.distance.edges, out.parts, followed, o.borders);
   if (given) {
     out.extracted = *given;
   } else {
@@ -43,7 +34,21 @@ MotionJoints motion_joints(const Sequence& sequence, const MotionJointsOptions& 
     coverage.setTo(255, near & mask);
     out.extracted = skeleton_from_mask(coverage, o.skeleton);
   }
-  out.corrected = corrected_skeleton(out.extracted, out.borders, o.reach);
+  const Eigen::VectorXd face_area = signed_areas(V0, F).cwiseAbs();
+  out.parts = rigid_parts(face_area, out.distance.edges, out.distance.D, o.parts);
+  out.parts = hinged_parts(V0, F, out.parts, sequence.frames, out.distance.frame_used, out.extracted, o.hinges);
+  // Every part's rigid motion in every frame: the hinges use the frames the mesh can follow, the tracks
+  // every frame.
+  const auto members = part_vertices(F, out.parts, V0.rows());
+  std::vector<std::vector<Rigid2>> motions, followed;
+  for (size_t t = 0; t < sequence.frames.size(); ++t) {
+    motions.push_back(part_motions(V0, members, sequence.frames[t]));
+    if (out.distance.frame_used[t]) followed.push_back(motions.back());
+  }
+  out.borders = part_borders(sequence.base, out.distance.edges, out.parts, followed, o.borders);
+  Eigen::VectorXd areas = Eigen::VectorXd::Zero(out.parts.maxCoeff() + 1);
+  for (Eigen::Index f = 0; f < F.rows(); ++f) areas(out.parts(f)) += face_area(f);
+  out.corrected = corrected_skeleton(out.extracted, out.borders, areas, o.reach);
   out.tracks = skeleton_tracks(sequence.base, out.parts, motions, out.borders, out.corrected);
   return out;
 }

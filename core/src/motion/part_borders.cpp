@@ -24,14 +24,17 @@ void hinge(PartBorder& r, const std::vector<std::vector<Rigid2>>& motions) {
   // equations are a scalar times p.
   double weight = 0;
   Eigen::Vector2d rhs = Eigen::Vector2d::Zero();
+  double lo = 0, hi = 0; // the relative angle's range over the frames, the base pose's 0 included
   for (const auto& m : motions) {
     const Rigid2 &A = m[static_cast<size_t>(r.a)], &B = m[static_cast<size_t>(r.b)];
     const Eigen::Matrix2d D = A.R - B.R;
     weight += (D.transpose() * D)(0, 0);
     rhs += D.transpose() * (B.t - A.t);
     const Eigen::Matrix2d rel = A.R.transpose() * B.R;
-    r.turn = std::max(r.turn, std::abs(std::atan2(rel(1, 0), rel(0, 0))) * 180 / M_PI);
+    const double angle = std::atan2(rel(1, 0), rel(0, 0)) * 180 / M_PI;
+    lo = std::min(lo, angle), hi = std::max(hi, angle);
   }
+  r.turn = hi - lo;
   if (weight <= 0) return;
   const Eigen::Vector2d p = rhs / weight;
   double sum = 0;
@@ -77,6 +80,10 @@ std::vector<PartBorder> part_borders(const Mesh& mesh, const FaceEdges& edges, c
     for (auto& [root, r] : runs) {
       if (r.length <= 0) continue;
       r.middle /= r.length;
+      r.segments.resize(static_cast<Eigen::Index>(r.edges.size()), 4);
+      for (size_t k = 0; k < r.edges.size(); ++k)
+        r.segments.row(static_cast<Eigen::Index>(k)) << point(edges.ends(r.edges[k], 0)).transpose(),
+            point(edges.ends(r.edges[k], 1)).transpose();
       double d = std::numeric_limits<double>::infinity();
       for (const auto& [p, q] : outline) d = std::min(d, distance_to_segment(r.middle, p, q));
       r.thickness = 2 * d;
@@ -87,7 +94,8 @@ std::vector<PartBorder> part_borders(const Mesh& mesh, const FaceEdges& edges, c
       // near leg drawn over the body, hinged at the shoulder inside it).
       const bool turns = r.turn >= o.turn && (r.point - r.middle).norm() <= o.reach * r.thickness;
       const bool cut = r.length <= o.seam * r.thickness && turns && r.slip <= o.loose * r.thickness;
-      const bool hinged = turns && r.slip <= o.slip * r.thickness;
+      const bool hinged = turns && r.slip <= o.slip * r.thickness &&
+                          (r.length <= o.seam * r.thickness || r.turn >= o.seam_turn);
       r.joint = cut || hinged;
       if (!turns || r.slip > o.loose * r.thickness) r.point = r.middle;
       out.push_back(r);

@@ -14,10 +14,14 @@ struct CorrectedSkeleton {
 
 // Moves each junction and connection node to the nearest joint within `reach` times its radius (ends stay:
 // they are tips, not pivots); then, where a bone passes within `reach` times the local radius of a joint
-// no node took, adds a connection node there. Every other node is kept: motion finds only the joints that
-// move (a gallop hardly bends the neck), so the extracted skeleton stands wherever it says nothing.
+// no node took (half of that where the joint's border does not cross the bone), adds a connection node
+// there. Every other node is kept: motion finds only the joints that move (a gallop hardly bends the
+// neck), so the extracted skeleton stands wherever it says nothing.
+// Two joints on the borders of one part are one joint when that part is a thin band between them: no
+// more than `band` times the border's thickness squared in area, and the joints within a thickness.
 //   borders  from part_borders; only those marked joint are used
+//   areas    #parts area of each part in the base pose
 CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector<PartBorder>& borders,
-                                     double reach = 1.0);
+                                     const Eigen::VectorXd& areas, double reach = 1.0, double band = 0.5);
 
 } // namespace retarget2d

@@ -1,6 +1,7 @@
 #pragma once
 #include "retarget2d/io/sequence_io.h"
 #include "retarget2d/motion/corrected_skeleton.h"
+#include "retarget2d/motion/hinged_parts.h"
 #include "retarget2d/motion/motion_distance.h"
 #include "retarget2d/motion/part_borders.h"
 #include "retarget2d/motion/rigid_parts.h"
@@ -13,6 +14,7 @@ namespace retarget2d {
 struct MotionJointsOptions {
   MotionDistanceOptions distance;
   RigidPartsOptions parts;
+  HingedPartsOptions hinges;
   PartBordersOptions borders;
   double reach = 1.0; // corrected_skeleton: how far (in node radii) a node moves to a joint
   SkeletonOptions skeleton;

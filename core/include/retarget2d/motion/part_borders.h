@@ -14,10 +14,11 @@ struct PartBorder {
   Eigen::Vector2d point = Eigen::Vector2d::Zero();  // the joint: the hinge, or the middle where it has none
   double length = 0;                                // along its edges
   double thickness = 0; // the shape's thickness at the middle (twice the distance to the outline)
-  double turn = 0;      // largest rotation of one part against the other, degrees
+  double turn = 0;      // the range of one part's rotation against the other's over the motion, degrees
   double slip = 0;      // RMS distance the hinge point moves apart on the two parts
   bool joint = false;
   std::vector<Eigen::Index> edges; // its rows of the face graph
+  Eigen::MatrixX4d segments;       // #edges by 4 each edge's two ends in the base pose, x0 y0 x1 y1
 };
 
 struct PartBordersOptions {
@@ -33,6 +34,10 @@ struct PartBordersOptions {
   // drawn over the body turns about the shoulder inside it. Parts that slide over each other, or a strip
   // that folds between them, have neither.
   double slip = 0.15;
+  // A border longer than `seam` thicknesses is a joint only where its parts turn by this many degrees: on
+  // the project's motions the long borders that turned 11 to 12 degrees lay along the trunk away from any
+  // joint, those at shoulders and stifles turned 20 to 26.
+  double seam_turn = 15;
 };
 
 // The borders between parts, each with the hinge of the two parts' relative motion: the point p that

@@ -13,7 +13,7 @@ struct CorrectedSkeleton {
 };
 
 // Moves each junction and connection node to the nearest joint within `reach` times its radius (ends stay:
-// they are tips, not pivots); then, where a bone passes within `reach` times the local radius of a joint
+// they are tips, not pivots; a junction leaves a joint nearer another junction to that one); then, where a bone passes within `reach` times the local radius of a joint
 // no node took (half of that where the joint's border does not cross the bone), adds a connection node
 // there. Every other node is kept: motion finds only the joints that move (a gallop hardly bends the
 // neck), so the extracted skeleton stands wherever it says nothing.

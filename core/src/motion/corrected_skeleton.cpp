@@ -7,7 +7,8 @@ namespace retarget2d {
 namespace {
 
 // Whether segment p0-p1 crosses segment q0-q1.
-bool crosses(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::Vector2d& q0, const Eigen::Vector2d& q1) {
+bool crosses(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::Vector2d& q0,
+             const Eigen::Vector2d& q1) {
   const auto side = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
     const Eigen::Vector2d u = b - a, v = c - a;
     return u.x() * v.y() - u.y() * v.x();

@@ -2,39 +2,13 @@
 
 #include "retarget2d/mesh/cotan_laplacian.h"
 #include "retarget2d/mesh/face_locator.h"
+#include "retarget2d/motion/part_motions.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace retarget2d {
-namespace {
-
-// The sums over a set of vertices that the least-squares rigid motion from the base pose to one frame
-// needs (additive: a cut's second half is the whole less its first).
-struct Sums {
-  double n = 0, xx = 0, yy = 0;
-  Eigen::Vector2d x = Eigen::Vector2d::Zero(), y = Eigen::Vector2d::Zero();
-  Eigen::Matrix2d xy = Eigen::Matrix2d::Zero();
-  void add(const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
-    n += 1, xx += p.squaredNorm(), yy += q.squaredNorm(), x += p, y += q, xy += p * q.transpose();
-  }
-  Sums operator-(const Sums& o) const { return {n - o.n, xx - o.xx, yy - o.yy, x - o.x, y - o.y, xy - o.xy}; }
-};
-
-// Squared residual and rotation angle of that motion.
-struct Fit {
-  double residual = 0, angle = 0;
-};
-Fit rigid_fit(const Sums& s) {
-  if (s.n <= 0) return {};
-  const Eigen::Matrix2d H = s.xy - s.x * s.y.transpose() / s.n;
-  const double spread = s.xx - s.x.squaredNorm() / s.n + s.yy - s.y.squaredNorm() / s.n;
-  const double c = H(0, 0) + H(1, 1), t = H(0, 1) - H(1, 0);
-  return {std::max(0.0, spread - 2 * std::hypot(c, t)), std::atan2(t, c)};
-}
-
-} // namespace
 
 Eigen::VectorXi hinged_parts(const Eigen::MatrixX2d& V0, const Eigen::MatrixX3i& F, const Eigen::VectorXi& parts,
                              const std::vector<Eigen::MatrixX2d>& frames, const std::vector<bool>& used,
@@ -69,7 +43,8 @@ Eigen::VectorXi hinged_parts(const Eigen::MatrixX2d& V0, const Eigen::MatrixX3i&
       const Eigen::Vector2d along = (bone.path.row(k + 1) - bone.path.row(k - 1)).transpose();
       const auto hit = locator.locate(at);
       const double r = bone.radius.size() == bone.path.rows() ? bone.radius(k) : 0;
-      if (along.norm() > 0 && hit.face >= 0 && hit.distance == 0) lines.push_back({at, along.normalized(), hit.face, r});
+      if (along.norm() > 0 && hit.face >= 0 && hit.distance == 0)
+        lines.push_back({at, along.normalized(), hit.face, r});
     }
 
   std::vector<size_t> frames_used;
@@ -89,11 +64,11 @@ Eigen::VectorXi hinged_parts(const Eigen::MatrixX2d& V0, const Eigen::MatrixX3i&
     }
     std::sort(vertices.begin(), vertices.end());
     vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-    std::vector<Sums> whole(frames_used.size());
+    std::vector<RigidSums> whole(frames_used.size());
     double residual = 0;
     for (size_t t = 0; t < frames_used.size(); ++t) {
       for (const int v : vertices) whole[t].add(V0.row(v).transpose(), frames[frames_used[t]].row(v).transpose());
-      residual += rigid_fit(whole[t]).residual;
+      residual += whole[t].residual();
     }
     if (residual <= 0) continue;
 
@@ -115,11 +90,11 @@ Eigen::VectorXi hinged_parts(const Eigen::MatrixX2d& V0, const Eigen::MatrixX3i&
         if ((V0.row(v).transpose() - line.at).dot(line.normal) > 0) side.push_back(v);
       double split = 0, lo = 0, hi = 0; // the halves' relative angle over the frames, the base pose's 0 included
       for (size_t t = 0; t < frames_used.size(); ++t) {
-        Sums one;
+        RigidSums one;
         for (const int v : side) one.add(V0.row(v).transpose(), frames[frames_used[t]].row(v).transpose());
-        const Fit a = rigid_fit(whole[t] - one), b = rigid_fit(one);
-        split += a.residual + b.residual;
-        const double angle = std::remainder(a.angle - b.angle, 2 * M_PI);
+        const RigidSums rest = whole[t] - one;
+        split += rest.residual() + one.residual();
+        const double angle = std::remainder(rest.angle() - one.angle(), 2 * M_PI);
         lo = std::min(lo, angle), hi = std::max(hi, angle);
       }
       const double gain = 1 - split / residual;

@@ -1,5 +1,6 @@
 #include "retarget2d/motion/part_motions.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace retarget2d {
@@ -18,23 +19,37 @@ std::vector<std::vector<int>> part_vertices(const Eigen::MatrixX3i& F, const Eig
   return members;
 }
 
+double RigidSums::angle() const {
+  if (n <= 0) return 0;
+  const Eigen::Matrix2d H = xy - x * y.transpose() / n;
+  // In 2D the best rotation is the angle of (H00 + H11, H01 - H10).
+  return std::atan2(H(0, 1) - H(1, 0), H(0, 0) + H(1, 1));
+}
+
+Rigid2 RigidSums::motion() const {
+  Rigid2 r;
+  if (n <= 0) return r;
+  const double a = angle();
+  r.R << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+  r.t = (y - r.R * x) / n;
+  return r;
+}
+
+double RigidSums::residual() const {
+  if (n <= 0) return 0;
+  const Eigen::Matrix2d H = xy - x * y.transpose() / n;
+  const double spread = xx - x.squaredNorm() / n + yy - y.squaredNorm() / n;
+  return std::max(0.0, spread - 2 * std::hypot(H(0, 0) + H(1, 1), H(0, 1) - H(1, 0)));
+}
+
 std::vector<Rigid2> part_motions(const Eigen::MatrixX2d& V0, const std::vector<std::vector<int>>& members,
                                  const Eigen::MatrixX2d& frame) {
-  const int P = static_cast<int>(members.size());
-  std::vector<Rigid2> out(static_cast<size_t>(P));
-  for (int p = 0; p < P; ++p) {
-    const auto& m = members[static_cast<size_t>(p)];
-    if (m.empty()) continue;
-    Eigen::Vector2d a = Eigen::Vector2d::Zero(), b = Eigen::Vector2d::Zero();
-    for (const int v : m) a += V0.row(v).transpose(), b += frame.row(v).transpose();
-    a /= static_cast<double>(m.size()), b /= static_cast<double>(m.size());
-    Eigen::Matrix2d H = Eigen::Matrix2d::Zero();
-    for (const int v : m) H += (V0.row(v).transpose() - a) * (frame.row(v).transpose() - b).transpose();
-    // In 2D the best rotation is the angle of (H00 + H11, H01 - H10).
-    const double angle = std::atan2(H(0, 1) - H(1, 0), H(0, 0) + H(1, 1));
-    Rigid2& r = out[static_cast<size_t>(p)];
-    r.R << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
-    r.t = b - r.R * a;
+  std::vector<Rigid2> out;
+  out.reserve(members.size());
+  for (const auto& m : members) {
+    RigidSums s;
+    for (const int v : m) s.add(V0.row(v).transpose(), frame.row(v).transpose());
+    out.push_back(s.motion());
   }
   return out;
 }

@@ -13,10 +13,11 @@ struct CorrectedSkeleton {
 };
 
 // Moves each junction and connection node to the nearest joint within `reach` times its radius (ends stay:
-// they are tips, not pivots; a junction leaves a joint nearer another junction to that one); then, where a bone passes within `reach` times the local radius of a joint
-// no node took (half of that where the joint's border does not cross the bone), adds a connection node
-// there. Every other node is kept: motion finds only the joints that move (a gallop hardly bends the
-// neck), so the extracted skeleton stands wherever it says nothing.
+// they are tips, not pivots; a junction leaves a joint nearer another junction to that one); then, where a
+// bone passes within `reach` times the local radius of a joint no node took (half of that where the
+// joint's border does not cross the bone), adds a connection node there. Every other node is kept: motion
+// finds only the joints that move (a gallop hardly bends the neck), so the extracted skeleton stands
+// wherever it says nothing.
 // Two joints on the borders of one part are one joint when that part is a thin band between them: no
 // more than `band` times the border's thickness squared in area, and the joints within a thickness.
 //   borders  from part_borders; only those marked joint are used

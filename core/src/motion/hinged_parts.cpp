@@ -50,20 +50,19 @@ Eigen::VectorXi hinged_parts(const Eigen::MatrixX2d& V0, const Eigen::MatrixX3i&
   std::vector<size_t> frames_used;
   for (size_t t = 0; t < frames.size(); ++t)
     if (used[t]) frames_used.push_back(t);
+  const std::vector<std::vector<int>> members = part_vertices(F, parts, V0.rows());
   std::vector<std::vector<Eigen::Index>> faces(static_cast<size_t>(P));
-  for (Eigen::Index f = 0; f < F.rows(); ++f) faces[static_cast<size_t>(parts(f))].push_back(f);
+  std::vector<double> part_areas(static_cast<size_t>(P), 0.0);
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    faces[static_cast<size_t>(parts(f))].push_back(f);
+    part_areas[static_cast<size_t>(parts(f))] += area(f);
+  }
   int next = P;
   for (int p = 0; p < P; ++p) {
     if (!tried[static_cast<size_t>(p)]) continue;
     const auto& mine = faces[static_cast<size_t>(p)];
-    std::vector<int> vertices;
-    double part_area = 0;
-    for (const auto f : mine) {
-      part_area += area(f);
-      for (int k = 0; k < 3; ++k) vertices.push_back(F(f, k));
-    }
-    std::sort(vertices.begin(), vertices.end());
-    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+    const auto& vertices = members[static_cast<size_t>(p)];
+    const double part_area = part_areas[static_cast<size_t>(p)];
     std::vector<RigidSums> whole(frames_used.size());
     double residual = 0;
     for (size_t t = 0; t < frames_used.size(); ++t) {

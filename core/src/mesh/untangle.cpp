@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 #include <utility>
 #include <vector>
@@ -18,6 +19,12 @@ void untangle_precompute(const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& V0, 
   data.faces.assign(static_cast<size_t>(V0.rows()), {});
   for (Eigen::Index f = 0; f < F.rows(); ++f)
     for (int k = 0; k < 3; ++k) data.faces[static_cast<size_t>(F(f, k))].push_back(f);
+  std::map<std::pair<int, int>, int> uses;
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) ++uses[std::minmax(F(f, k), F(f, (k + 1) % 3))];
+  data.outline.assign(static_cast<size_t>(V0.rows()), false);
+  for (const auto& [e, n] : uses)
+    if (n == 1) data.outline[static_cast<size_t>(e.first)] = data.outline[static_cast<size_t>(e.second)] = true;
 }
 
 int untangle(Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& V0, int sweeps) {
@@ -103,10 +110,8 @@ int untangle_solve(const UntangleData& data, Eigen::MatrixX2d& V, int sweeps) {
   // neighbours (Tutte's layout: it folds nothing where the rim is not too bent), one ring wider while
   // tangles are left, and kept only when fewer triangles turn over. Laid out along its rest edges turned
   // by the rim's rotation instead, the crushed region overshot its rim: never fewer turned over.
-  for (int rings = 1; rings <= 4 && sweeps > 0 && !bad.empty(); ++rings) {
-    std::set<int> inner = corners_of(bad);
-    for (int r = 0; r < rings; ++r) inner = grown(inner);
-    const std::vector<int> ids(inner.begin(), inner.end());
+  // The region `ids` laid out anew, kept when fewer triangles turn over.
+  auto lay_out = [&](const std::vector<int>& ids) {
     std::vector<int> index(static_cast<size_t>(V.rows()), -1);
     for (size_t i = 0; i < ids.size(); ++i) index[static_cast<size_t>(ids[i])] = static_cast<int>(i);
     // The uniform Laplacian over the edges of the region's faces; its neighbours outside are held.
@@ -128,18 +133,31 @@ int untangle_solve(const UntangleData& data, Eigen::MatrixX2d& V, int sweeps) {
         else
           held.row(row) += V.row(j), ++rim;
       }
-    if (rim < 3) break; // the whole mesh: nothing to hold it
+    if (n == 0 || rim < 3) return false; // the whole mesh: nothing to hold it
     Eigen::SparseMatrix<double> A(n, n);
     A.setFromTriplets(L.begin(), L.end());
     const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
-    if (solver.info() != Eigen::Success) break;
+    if (solver.info() != Eigen::Success) return false;
     const Eigen::MatrixX2d X = solver.solve(held), before = V;
     for (Eigen::Index i = 0; i < n; ++i) V.row(ids[static_cast<size_t>(i)]) = X.row(i);
     std::vector<Eigen::Index> now = turned();
-    if (now.size() < bad.size())
-      bad.swap(now);
-    else
+    if (now.size() >= bad.size()) {
       V = before;
+      return false;
+    }
+    bad.swap(now);
+    return true;
+  };
+  for (int rings = 1; rings <= 4 && sweeps > 0 && !bad.empty(); ++rings) {
+    std::set<int> inner = corners_of(bad);
+    for (int r = 0; r < rings; ++r) inner = grown(inner);
+    // First with the outline's vertices held as well: Tutte's layout wants its whole rim fixed, and an
+    // outline vertex left free, with no held neighbour beyond it, can be pulled in and fold the region
+    // (the Sumner camel's hind leg where it meets the belly). Then free, for a tangle of the outline itself.
+    std::vector<int> inside;
+    for (const int v : inner)
+      if (!data.outline[static_cast<size_t>(v)]) inside.push_back(v);
+    if (!lay_out(inside)) lay_out(std::vector<int>(inner.begin(), inner.end()));
   }
   return static_cast<int>(bad.size());
 }

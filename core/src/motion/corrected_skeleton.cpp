@@ -16,6 +16,29 @@ bool crosses(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::
   return side(p0, p1, q0) * side(p0, p1, q1) <= 0 && side(q0, q1, p0) * side(q0, q1, p1) <= 0;
 }
 
+// Whether a path crosses any edge of the borders other than `skip_a` and `skip_b` (those its ends sit on).
+bool crosses_borders(const Eigen::MatrixX2d& path, const std::vector<PartBorder>& borders, int skip_a, int skip_b) {
+  for (size_t j = 0; j < borders.size(); ++j) {
+    if (static_cast<int>(j) == skip_a || static_cast<int>(j) == skip_b) continue;
+    const Eigen::MatrixX4d& g = borders[j].segments;
+    for (Eigen::Index k = 0; k + 1 < path.rows(); ++k)
+      for (Eigen::Index e = 0; e < g.rows(); ++e)
+        if (crosses(path.row(k).transpose(), path.row(k + 1).transpose(), g.block<1, 2>(e, 0).transpose(),
+                    g.block<1, 2>(e, 2).transpose()))
+          return true;
+  }
+  return false;
+}
+
+// Bone `b` oriented to leave node `id`.
+Skeleton::Bone leaving(Skeleton::Bone b, int id) {
+  if (b.from == id) return b;
+  std::swap(b.from, b.to);
+  b.path = b.path.colwise().reverse().eval();
+  b.radius = b.radius.reverse().eval();
+  return b;
+}
+
 } // namespace
 
 CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector<PartBorder>& borders,
@@ -137,5 +160,81 @@ CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector
   }
   return out;
 }
+
+void drop_still_connections(CorrectedSkeleton& out, const std::vector<PartBorder>& borders,
+                            const Eigen::VectorXd& bends, double still, double span) {
+  std::vector<double> bend(bends.data(), bends.data() + bends.size());
+  Skeleton& s = out.skeleton;
+  const auto index = [&](int id) {
+    size_t i = 0;
+    while (s.nodes[i].id != id) ++i;
+    return i;
+  };
+  const auto loose = [&](size_t i) {
+    return s.nodes[i].label == 'C' && out.joint[i] < 0 && bones_at(s, s.nodes[i].id).size() == 2;
+  };
+  for (size_t n = 0; n < s.nodes.size();) {
+    if (!loose(n)) {
+      ++n;
+      continue;
+    }
+    // Walk both ways through other loose connection nodes to the stretch's ends. A loose node within
+    // `span` radii that bends more reads the same bend (their sides overlap), and so does a joint within
+    // one radius.
+    const std::vector<int> two = bones_at(s, s.nodes[n].id);
+    std::vector<Eigen::MatrixX2d> paths;
+    std::vector<size_t> ends;
+    bool second = false;
+    for (const int b0 : two) {
+      Skeleton::Bone run = leaving(s.bones[static_cast<size_t>(b0)], s.nodes[n].id);
+      Eigen::MatrixX2d path = run.path;
+      size_t at = index(run.to);
+      double arc = bone_length(run);
+      while (loose(at) && at != n) {
+        second = second || (arc <= span * s.nodes[n].radius && bend[at] > bend[n]);
+        const std::vector<int> next = bones_at(s, s.nodes[at].id);
+        const Skeleton::Bone& back = s.bones[static_cast<size_t>(next[0])];
+        const bool same = (back.from == run.from && back.to == run.to) || (back.from == run.to && back.to == run.from);
+        run = leaving(s.bones[static_cast<size_t>(same ? next[1] : next[0])], s.nodes[at].id);
+        path.conservativeResize(path.rows() + run.path.rows() - 1, Eigen::NoChange);
+        path.bottomRows(run.path.rows() - 1) = run.path.bottomRows(run.path.rows() - 1);
+        arc += bone_length(run);
+        at = index(run.to);
+      }
+      second = second || (out.joint[at] >= 0 && arc <= s.nodes[n].radius);
+      paths.push_back(path);
+      ends.push_back(at);
+    }
+    const auto bounded = [&](size_t e) { return out.joint[e] >= 0 || s.nodes[e].label == 'E'; };
+    const bool rigid = ends[0] != ends[1] && bounded(ends[0]) && bounded(ends[1]) &&
+                       (out.joint[ends[0]] >= 0 || out.joint[ends[1]] >= 0) &&
+                       !crosses_borders(paths[0], borders, out.joint[ends[0]], out.joint[ends[1]]) &&
+                       !crosses_borders(paths[1], borders, out.joint[ends[0]], out.joint[ends[1]]);
+    if (!rigid || !(bend[n] < still || second)) {
+      ++n;
+      continue;
+    }
+    // One bone in place of the two: the first's path reversed to end at this node, then the second's.
+    const int id = s.nodes[n].id;
+    Skeleton::Bone a = leaving(s.bones[static_cast<size_t>(two[0])], id), b = leaving(s.bones[static_cast<size_t>(two[1])], id);
+    Skeleton::Bone merged = leaving(a, a.to);
+    merged.to = b.to;
+    merged.path.conservativeResize(a.path.rows() + b.path.rows() - 1, Eigen::NoChange);
+    merged.path.bottomRows(b.path.rows() - 1) = b.path.bottomRows(b.path.rows() - 1);
+    if (a.radius.size() == a.path.rows() && b.radius.size() == b.path.rows()) {
+      merged.radius.conservativeResize(merged.path.rows());
+      merged.radius.tail(b.radius.size() - 1) = b.radius.tail(b.radius.size() - 1);
+    } else {
+      merged.radius.resize(0);
+    }
+    merged.id = s.bones[static_cast<size_t>(two[0])].id;
+    s.bones[static_cast<size_t>(two[0])] = merged;
+    s.bones.erase(s.bones.begin() + two[1]);
+    s.nodes.erase(s.nodes.begin() + static_cast<std::ptrdiff_t>(n));
+    out.joint.erase(out.joint.begin() + static_cast<std::ptrdiff_t>(n));
+    bend.erase(bend.begin() + static_cast<std::ptrdiff_t>(n));
+  }
+}
+
 
 } // namespace retarget2d

@@ -3,6 +3,7 @@
 #include "retarget2d/mesh/cotan_laplacian.h"
 #include "retarget2d/mesh/mesh_mask.h"
 #include "retarget2d/motion/hinged_parts.h"
+#include "retarget2d/motion/node_bends.h"
 #include "retarget2d/motion/part_motions.h"
 #include "retarget2d/motion/skeleton_tracks.h"
 
@@ -49,6 +50,9 @@ MotionJoints motion_joints(const Sequence& sequence, const MotionJointsOptions& 
   Eigen::VectorXd areas = Eigen::VectorXd::Zero(out.parts.maxCoeff() + 1);
   for (Eigen::Index f = 0; f < F.rows(); ++f) areas(out.parts(f)) += face_area(f);
   out.corrected = corrected_skeleton(out.extracted, out.borders, areas, o.reach);
+  drop_still_connections(out.corrected, out.borders,
+                         node_bends(V0, F, sequence.frames, out.distance.frame_used, out.corrected.skeleton),
+                         o.still);
   out.tracks = skeleton_tracks(sequence.base, out.parts, motions, out.borders, out.corrected);
   return out;
 }

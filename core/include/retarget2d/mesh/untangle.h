@@ -12,8 +12,9 @@ namespace retarget2d {
 // of the way leaves the fewest of its triangles turned over, and of those its worst triangle least
 // crushed (or stays put); after two sweeps that leave some turned, their neighbours move too, to make
 // room. A tangle the sweeps leave (stepping any one vertex turns another over) is laid out anew within
-// one to four rings of it, its rim held, each vertex at the mean of its neighbours (Tutte), kept only
-// where fewer triangles turn over. Vertices further away do not move.
+// one to four rings of it, its rim held (and first the outline's vertices in it too), each other vertex at
+// the mean of its neighbours (Tutte), kept only where fewer triangles turn over. Vertices further away do
+// not move.
 //   V       #V by 2 deformed positions, changed in place
 //   F       #F by 3 triangles (vertex indices)
 //   V0      #V by 2 rest positions: the orientations to keep
@@ -28,6 +29,7 @@ struct UntangleData {
   Eigen::MatrixX2d V0;
   Eigen::VectorXd rest;                         // #F signed areas at rest
   std::vector<std::vector<Eigen::Index>> faces; // per vertex, the faces around it
+  std::vector<bool> outline;                    // per vertex, whether it is on the mesh's boundary
 };
 void untangle_precompute(const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& V0, UntangleData& data);
 int untangle_solve(const UntangleData& data, Eigen::MatrixX2d& V, int sweeps = 16);

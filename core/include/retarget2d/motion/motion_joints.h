@@ -17,6 +17,10 @@ struct MotionJointsOptions {
   HingedPartsOptions hinges;
   PartBordersOptions borders;
   double reach = 1.0; // corrected_skeleton: how far (in node radii) a node moves to a joint
+  // drop_still_connections: a connection node bending less than this many degrees is no joint. Half the
+  // borders' 10, to be safe: on the project's motions the tails' and legs' kinks read 0.9 to 2.7 and
+  // joints the region merging left whole 9.5 to 21 (a tail turning 11 at its joint reads 11.4).
+  double still = 5;
   SkeletonOptions skeleton;
 };
 

@@ -29,7 +29,7 @@ int joints_command(const JointsArgs& args) {
   }
   write_joints(m, args.output);
   if (!args.overlay.empty())
-    write_image(parts_overlay(sequence.base, m.parts, m.borders, m.distance.edges, m.corrected.skeleton), args.overlay);
+    write_image(parts_overlay(sequence.base, m.parts, m.borders, m.corrected.skeleton), args.overlay);
   if (args.json) {
     int joints = 0, used = 0;
     for (const auto& b : m.borders) joints += b.joint;

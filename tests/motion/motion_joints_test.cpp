@@ -193,7 +193,7 @@ TEST(MotionJoints, TheJointsDoNotDependOnHowTheMotionWasMade) {
 TEST(MotionJoints, TheCommittedPictureOfTheHorseGallopsJointsIsCurrent) {
   const Sequence s = read_sequence(kMotions + "horse-gallop");
   const MotionJoints m = motion_joints(s);
-  const cv::Mat drawn = parts_overlay(s.base, m.parts, m.borders, m.distance.edges, m.corrected.skeleton);
+  const cv::Mat drawn = parts_overlay(s.base, m.parts, m.borders, m.corrected.skeleton);
   const cv::Mat committed = cv::imread(std::string(RETARGET2D_SOURCE_DIR) + "/data/pictures/joints-horse-gallop.png");
   ASSERT_EQ(committed.size(), drawn.size()) << "run scripts/regenerate-data";
   EXPECT_EQ(cv::norm(committed, drawn, cv::NORM_INF), 0) << "run scripts/regenerate-data";
@@ -233,7 +233,7 @@ TEST(MotionJoints, RealSequences) {
   EXPECT_EQ(feet, 4);
 
   // The overlays cannot be committed (research-only data): they go where RETARGET2D_ARTIFACTS points.
-  std::vector<cv::Mat> overlays{parts_overlay(horse.base, m.parts, m.borders, m.distance.edges, s, 900)};
+  std::vector<cv::Mat> overlays{parts_overlay(horse.base, m.parts, m.borders, s, 900)};
   std::vector<std::string> captions{"sumner horse gallop"};
 
   // The cat's key poses 4 (rolled on its back) and 7 (curled up asleep) fold more than a 2D mesh can follow.
@@ -244,14 +244,14 @@ TEST(MotionJoints, RealSequences) {
         cat.frame_files[f].find("04") != std::string::npos || cat.frame_files[f].find("07") != std::string::npos;
     EXPECT_EQ(k.distance.frame_used[f], !unfollowable) << cat.frame_files[f];
   }
-  overlays.push_back(parts_overlay(cat.base, k.parts, k.borders, k.distance.edges, k.corrected.skeleton, 900));
+  overlays.push_back(parts_overlay(cat.base, k.parts, k.borders, k.corrected.skeleton, 900));
   captions.push_back("sumner cat poses");
   const Sequence walk = read_sequence(data + "/motion/walking_cat_2d");
   const MotionJoints w = motion_joints(walk);
   std::cout << "walking cat: " << w.parts.maxCoeff() + 1 << " parts; cat poses: " << k.parts.maxCoeff() + 1 << "\n";
   EXPECT_GE(w.parts.maxCoeff() + 1, 10);
   EXPECT_LE(w.parts.maxCoeff() + 1, 40);
-  overlays.push_back(parts_overlay(walk.base, w.parts, w.borders, w.distance.edges, w.corrected.skeleton, 900));
+  overlays.push_back(parts_overlay(walk.base, w.parts, w.borders, w.corrected.skeleton, 900));
   captions.push_back("walking cat");
   if (const char* dir = std::getenv("RETARGET2D_ARTIFACTS"))
     cv::imwrite(std::string(dir) + "/joints-real.png", contact_sheet(overlays, captions, 3, 600));

@@ -10,7 +10,7 @@
 namespace retarget2d {
 
 cv::Mat parts_overlay(const Mesh& mesh, const Eigen::VectorXi& parts, const std::vector<PartBorder>& borders,
-                      const FaceEdges& edges, const Skeleton& skeleton, int max_side) {
+                      const Skeleton& skeleton, int max_side) {
   Eigen::MatrixX2d V;
   Eigen::MatrixX3i F;
   mesh_to_matrices(mesh, V, F);
@@ -39,8 +39,8 @@ cv::Mat parts_overlay(const Mesh& mesh, const Eigen::VectorXi& parts, const std:
   for (const bool joints : {false, true})
     for (const auto& r : borders)
       if (r.joint == joints)
-        for (const Eigen::Index i : r.edges)
-          cv::line(pic, at(V.row(edges.ends(i, 0)).transpose()), at(V.row(edges.ends(i, 1)).transpose()),
+        for (Eigen::Index e = 0; e < r.segments.rows(); ++e)
+          cv::line(pic, at(r.segments.block<1, 2>(e, 0).transpose()), at(r.segments.block<1, 2>(e, 2).transpose()),
                    joints ? cv::Scalar(0, 140, 255) : cv::Scalar(150, 150, 150), joints ? line : 1, cv::LINE_AA,
                    kShift);
   draw_skeleton(pic, skeleton, scale);

@@ -12,8 +12,9 @@ namespace retarget2d {
 // borders in orange, sliding seams in grey, and the skeleton over them with its A/C/E labels, scaled so the
 // longer side is `max_side` pixels.
 //   mesh   base pose in image pixels
-//   parts  #F part per face
+//   parts    #F part per face
+//   borders  part_borders (drawn from their segments)
 cv::Mat parts_overlay(const Mesh& mesh, const Eigen::VectorXi& parts, const std::vector<PartBorder>& borders,
-                      const FaceEdges& edges, const Skeleton& skeleton, int max_side = 1200);
+                      const Skeleton& skeleton, int max_side = 1200);
 
 } // namespace retarget2d

@@ -163,8 +163,9 @@ CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector
 
 void drop_still_connections(CorrectedSkeleton& out, const std::vector<PartBorder>& borders,
                             const Eigen::VectorXd& bends, double still, double span) {
-  std::vector<double> bend(bends.data(), bends.data() + bends.size());
   Skeleton& s = out.skeleton;
+  std::vector<double> bend(bends.data(), bends.data() + bends.size());
+  bend.resize(s.nodes.size(), std::numeric_limits<double>::quiet_NaN());
   const auto index = [&](int id) {
     size_t i = 0;
     while (s.nodes[i].id != id) ++i;
@@ -216,7 +217,8 @@ void drop_still_connections(CorrectedSkeleton& out, const std::vector<PartBorder
     }
     // One bone in place of the two: the first's path reversed to end at this node, then the second's.
     const int id = s.nodes[n].id;
-    Skeleton::Bone a = leaving(s.bones[static_cast<size_t>(two[0])], id), b = leaving(s.bones[static_cast<size_t>(two[1])], id);
+    const Skeleton::Bone a = leaving(s.bones[static_cast<size_t>(two[0])], id);
+    const Skeleton::Bone b = leaving(s.bones[static_cast<size_t>(two[1])], id);
     Skeleton::Bone merged = leaving(a, a.to);
     merged.to = b.to;
     merged.path.conservativeResize(a.path.rows() + b.path.rows() - 1, Eigen::NoChange);
@@ -235,6 +237,5 @@ void drop_still_connections(CorrectedSkeleton& out, const std::vector<PartBorder
     bend.erase(bend.begin() + static_cast<std::ptrdiff_t>(n));
   }
 }
-
 
 } // namespace retarget2d

@@ -27,7 +27,8 @@ Eigen::VectorXd node_bends(const Eigen::MatrixX2d& V0, const Eigen::MatrixX3i& F
       const Skeleton::Bone& b = skeleton.bones[static_cast<size_t>(two[static_cast<size_t>(side)])];
       const bool forward = b.from == node.id;
       const Skeleton::Node& far = retarget2d::node(skeleton, forward ? b.to : b.from);
-      const double end = std::min(span * node.radius, bone_length(b) - 0.5 * (far.radius > 0 ? far.radius : node.radius));
+      const double end =
+          std::min(span * node.radius, bone_length(b) - 0.5 * (far.radius > 0 ? far.radius : node.radius));
       double arc = 0;
       for (Eigen::Index k = 1; k < b.path.rows() && arc <= end; ++k) {
         const Eigen::Index i = forward ? k : b.path.rows() - 1 - k, prev = forward ? k - 1 : i + 1;

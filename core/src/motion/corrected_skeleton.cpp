@@ -16,17 +16,21 @@ bool crosses(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::
   return side(p0, p1, q0) * side(p0, p1, q1) <= 0 && side(q0, q1, p0) * side(q0, q1, p1) <= 0;
 }
 
-// Whether a path crosses any edge of the borders other than `skip_a` and `skip_b` (those its ends sit on).
+// Whether a polyline (#P by 2) crosses an edge of a border.
+bool crosses(const Eigen::MatrixX2d& path, const PartBorder& border) {
+  const Eigen::MatrixX4d& g = border.segments;
+  for (Eigen::Index k = 0; k + 1 < path.rows(); ++k)
+    for (Eigen::Index e = 0; e < g.rows(); ++e)
+      if (crosses(path.row(k).transpose(), path.row(k + 1).transpose(), g.block<1, 2>(e, 0).transpose(),
+                  g.block<1, 2>(e, 2).transpose()))
+        return true;
+  return false;
+}
+
+// Whether a path crosses any of the borders other than `skip_a` and `skip_b` (those its ends sit on).
 bool crosses_borders(const Eigen::MatrixX2d& path, const std::vector<PartBorder>& borders, int skip_a, int skip_b) {
-  for (size_t j = 0; j < borders.size(); ++j) {
-    if (static_cast<int>(j) == skip_a || static_cast<int>(j) == skip_b) continue;
-    const Eigen::MatrixX4d& g = borders[j].segments;
-    for (Eigen::Index k = 0; k + 1 < path.rows(); ++k)
-      for (Eigen::Index e = 0; e < g.rows(); ++e)
-        if (crosses(path.row(k).transpose(), path.row(k + 1).transpose(), g.block<1, 2>(e, 0).transpose(),
-                    g.block<1, 2>(e, 2).transpose()))
-          return true;
-  }
+  for (size_t j = 0; j < borders.size(); ++j)
+    if (static_cast<int>(j) != skip_a && static_cast<int>(j) != skip_b && crosses(path, borders[j])) return true;
   return false;
 }
 
@@ -114,12 +118,7 @@ CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector
       const auto& b = s.bones[i];
       // A bone the border crosses takes a joint within its full reach, one that passes beside the border
       // only within half of it (a joint turning 10 degrees on the belly is not one of the spine's).
-      bool crossed = false;
-      const Eigen::MatrixX4d& g = borders[j].segments;
-      for (Eigen::Index k = 0; k + 1 < b.path.rows() && !crossed; ++k)
-        for (Eigen::Index e = 0; e < g.rows() && !crossed; ++e)
-          crossed = crosses(b.path.row(k).transpose(), b.path.row(k + 1).transpose(), g.block<1, 2>(e, 0).transpose(),
-                            g.block<1, 2>(e, 2).transpose());
+      const bool crossed = crosses(b.path, borders[j]);
       for (Eigen::Index k = 1; k + 1 < b.path.rows(); ++k) {
         const double d = (b.path.row(k).transpose() - q).norm();
         const double r = b.radius.size() == b.path.rows() && b.radius(k) > 0 ? b.radius(k) : borders[j].thickness / 2;

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <set>
 #include <utility>
 #include <vector>
@@ -19,12 +18,16 @@ void untangle_precompute(const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& V0, 
   data.faces.assign(static_cast<size_t>(V0.rows()), {});
   for (Eigen::Index f = 0; f < F.rows(); ++f)
     for (int k = 0; k < 3; ++k) data.faces[static_cast<size_t>(F(f, k))].push_back(f);
-  std::map<std::pair<int, int>, int> uses;
+  // An edge of one face only is on the outline.
+  std::vector<std::pair<int, int>> edges;
+  edges.reserve(3 * static_cast<size_t>(F.rows()));
   for (Eigen::Index f = 0; f < F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) ++uses[std::minmax(F(f, k), F(f, (k + 1) % 3))];
+    for (int k = 0; k < 3; ++k) edges.push_back(std::minmax(F(f, k), F(f, (k + 1) % 3)));
+  std::sort(edges.begin(), edges.end());
   data.outline.assign(static_cast<size_t>(V0.rows()), false);
-  for (const auto& [e, n] : uses)
-    if (n == 1) data.outline[static_cast<size_t>(e.first)] = data.outline[static_cast<size_t>(e.second)] = true;
+  for (size_t i = 0; i < edges.size(); ++i)
+    if ((i == 0 || edges[i] != edges[i - 1]) && (i + 1 == edges.size() || edges[i] != edges[i + 1]))
+      data.outline[static_cast<size_t>(edges[i].first)] = data.outline[static_cast<size_t>(edges[i].second)] = true;
 }
 
 int untangle(Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& V0, int sweeps) {

@@ -25,15 +25,16 @@ struct CorrectedSkeleton {
 CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector<PartBorder>& borders,
                                      const Eigen::VectorXd& areas, double reach = 1.0, double band = 0.5);
 
-// Removes each connection node no joint took where the motion says the shape is straight: it bends less
-// than `still` degrees, on a stretch of bone that runs inside one part (crossing no border) from a joint
-// to a joint or a tip. The motion turned that part against its neighbours and it stayed straight there,
-// so the node stood on a kink of the outline (a long tail's, a stiff limb's "knee"), not a joint. A
-// stretch that ends at a node no joint took keeps its nodes: the motion may just not have moved it (a
-// gallop's neck).
+// Removes each connection node no joint took that lies on a stretch of bone running inside one part
+// (crossing no border) from a joint to a joint or a tip, where the motion says the shape is straight: it
+// bends less than `still` degrees, or it reads a bend that a node beside it reads more strongly (another
+// such node within `span` radii that bends more, or a joint within one radius). The motion turned that
+// part against its neighbours and it stayed straight there, so the node stood on a kink of the outline (a
+// long tail's, a stiff limb's "knee"), not a joint. A stretch that ends at a node no joint took keeps its
+// nodes: the motion may just not have moved it (a gallop's neck).
 //   borders  those corrected_skeleton used
-//   bends    #nodes of corrected.skeleton, node_bends in degrees (NaN: unknown, kept)
+//   bends    #nodes of corrected.skeleton, node_bends in degrees (NaN: unknown)
 void drop_still_connections(CorrectedSkeleton& corrected, const std::vector<PartBorder>& borders,
-                            const Eigen::VectorXd& bends, double still = 10.0, double span = 3.0);
+                            const Eigen::VectorXd& bends, double still = 5.0, double span = 3.0);
 
 } // namespace retarget2d

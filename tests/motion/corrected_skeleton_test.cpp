@@ -1,7 +1,7 @@
 #include "retarget2d/motion/corrected_skeleton.h"
 #include "retarget2d/motion/node_bends.h"
+#include "motion/strip.h"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,36 +10,17 @@ using namespace retarget2d;
 
 namespace {
 
-// A 100 by 20 strip of vertices 2 apart, its right part turned by `angle` about (50, 10) (the column at
-// x = 50 halfway), and a skeleton along its middle: tips at x = 1 and 99, connection nodes at the bend
-// (x = 50) and on the stiff right part (x = 80), radius 10.
+// The shared strip (100 by 20) and a skeleton along its middle: tips at x = 1 and 99, connection nodes at
+// its bend (x = 50) and on the stiff right part (x = 80), radius 10.
 struct Strip {
   Eigen::MatrixX2d V;
   Eigen::MatrixX3i F;
   Skeleton skeleton;
-  Eigen::MatrixX2d bent(double angle) const {
-    Eigen::MatrixX2d out = V;
-    for (Eigen::Index v = 0; v < V.rows(); ++v) {
-      const double w = std::clamp((V(v, 0) - 49) / 2, 0.0, 1.0);
-      const Eigen::Vector2d d = V.row(v).transpose() - Eigen::Vector2d(50, 10);
-      out.row(v) = (Eigen::Vector2d(50, 10) + Eigen::Rotation2Dd(w * angle) * d).transpose();
-    }
-    return out;
-  }
 };
 
 Strip strip() {
   Strip s;
-  s.V.resize(51 * 11, 2);
-  for (int j = 0; j < 11; ++j)
-    for (int i = 0; i < 51; ++i) s.V.row(j * 51 + i) << 2.0 * i, 2.0 * j;
-  s.F.resize(2 * 50 * 10, 3);
-  for (int j = 0, f = 0; j < 10; ++j)
-    for (int i = 0; i < 50; ++i) {
-      const int a = j * 51 + i;
-      s.F.row(f++) << a, a + 1, a + 52;
-      s.F.row(f++) << a, a + 52, a + 51;
-    }
+  mesh_to_matrices(test::strip().base, s.V, s.F);
   const double xs[] = {1, 50, 80, 99};
   for (int n = 0; n < 4; ++n) s.skeleton.nodes.push_back({n, xs[n], 10, n == 0 || n == 3 ? 'E' : 'C', 10});
   for (int b = 0; b < 3; ++b) {
@@ -57,7 +38,7 @@ Strip strip() {
 TEST(NodeBends, ABendReadsItsTurnAndAStiffPartNone) {
   const Strip s = strip();
   std::vector<Eigen::MatrixX2d> frames;
-  for (int t = 0; t < 8; ++t) frames.push_back(s.bent(0.35 * std::sin(t * M_PI / 4)));
+  for (int t = 0; t < 8; ++t) frames.push_back(test::bent(s.V, 0.35 * std::sin(t * M_PI / 4)));
   const Eigen::VectorXd bends = node_bends(s.V, s.F, frames, std::vector<bool>(frames.size(), true), s.skeleton);
   EXPECT_TRUE(std::isnan(bends(0)) && std::isnan(bends(3))); // tips have one bone
   EXPECT_NEAR(bends(1), 2 * 0.35 * 180 / M_PI, 1.0);

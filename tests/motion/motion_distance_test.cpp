@@ -5,6 +5,7 @@
 #include "retarget2d/motion/part_borders.h"
 #include "retarget2d/motion/part_motions.h"
 #include "retarget2d/motion/rigid_parts.h"
+#include "motion/strip.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -13,42 +14,8 @@
 
 using namespace retarget2d;
 
-namespace {
-
-// A 100 by 20 strip, a regular grid of 2 by 2 squares cut into triangles.
-Sequence strip() {
-  const int nx = 51, ny = 11;
-  Eigen::MatrixX2d V(nx * ny, 2);
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) V.row(j * nx + i) << 2.0 * i, 2.0 * j;
-  Eigen::MatrixX3i F(2 * (nx - 1) * (ny - 1), 3);
-  int f = 0;
-  for (int j = 0; j + 1 < ny; ++j)
-    for (int i = 0; i + 1 < nx; ++i) {
-      const int a = j * nx + i, b = a + 1, c = a + nx + 1, d = a + nx;
-      F.row(f++) << a, b, c;
-      F.row(f++) << a, c, d;
-    }
-  Sequence s;
-  s.base = mesh_from_matrices(V, F);
-  return s;
-}
-
-// The strip's right half turned by `angle` about the hinge (50, 10), the column of vertices at it halfway.
-Eigen::MatrixX2d bent(const Eigen::MatrixX2d& V, double angle) {
-  Eigen::MatrixX2d out = V;
-  for (Eigen::Index v = 0; v < V.rows(); ++v) {
-    const double w = std::clamp((V(v, 0) - 49) / 2, 0.0, 1.0), a = w * angle;
-    const Eigen::Vector2d d = V.row(v).transpose() - Eigen::Vector2d(50, 10);
-    out.row(v) = (Eigen::Vector2d(50, 10) + Eigen::Rotation2Dd(a) * d).transpose();
-  }
-  return out;
-}
-
-} // namespace
-
 TEST(DeformationGradients, AnAffineMapIsEveryFacesGradient) {
-  Sequence s = strip();
+  Sequence s = test::strip();
   Eigen::MatrixX2d V0;
   Eigen::MatrixX3i F;
   mesh_to_matrices(s.base, V0, F);
@@ -65,11 +32,11 @@ TEST(DeformationGradients, AnAffineMapIsEveryFacesGradient) {
 }
 
 TEST(MotionDistance, AHingeIsWhereTheDistanceIs) {
-  Sequence s = strip();
+  Sequence s = test::strip();
   Eigen::MatrixX2d V0;
   Eigen::MatrixX3i F;
   mesh_to_matrices(s.base, V0, F);
-  for (int t = 0; t < 12; ++t) s.frames.push_back(bent(V0, 0.6 * std::sin(t * M_PI / 6)));
+  for (int t = 0; t < 12; ++t) s.frames.push_back(test::bent(V0, 0.6 * std::sin(t * M_PI / 6)));
   const MotionDistance d = motion_distance(s);
   double hinge = 0, rest = 0;
   for (Eigen::Index i = 0; i < d.D.size(); ++i) {
@@ -99,11 +66,11 @@ TEST(MotionDistance, AHingeIsWhereTheDistanceIs) {
 }
 
 TEST(MotionDistance, FramesTheMeshCannotFollowAreLeftOut) {
-  Sequence s = strip();
+  Sequence s = test::strip();
   Eigen::MatrixX2d V0;
   Eigen::MatrixX3i F;
   mesh_to_matrices(s.base, V0, F);
-  s.frames = {bent(V0, 0.3), bent(V0, -0.3), V0};
+  s.frames = {test::bent(V0, 0.3), test::bent(V0, -0.3), V0};
   s.frames[2].col(0) = 100 - s.frames[2].col(0).array(); // mirrored: every face flipped
   const MotionDistance d = motion_distance(s);
   EXPECT_TRUE(d.frame_used[0]);
@@ -113,7 +80,7 @@ TEST(MotionDistance, FramesTheMeshCannotFollowAreLeftOut) {
 }
 
 TEST(PartMotions, KabschRecoversARigidMotion) {
-  Sequence s = strip();
+  Sequence s = test::strip();
   Eigen::MatrixX2d V0;
   Eigen::MatrixX3i F;
   mesh_to_matrices(s.base, V0, F);
@@ -129,7 +96,7 @@ TEST(PartMotions, KabschRecoversARigidMotion) {
 // over a third of its length): cut once, across the bone, at the hinge; a rigidly moving strip is not cut,
 // nor one without a junction.
 TEST(HingedParts, APartThatBendsIsCutAtItsHinge) {
-  Sequence s = strip();
+  Sequence s = test::strip();
   Eigen::MatrixX2d V0;
   Eigen::MatrixX3i F;
   mesh_to_matrices(s.base, V0, F);

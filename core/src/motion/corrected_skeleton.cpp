@@ -34,6 +34,13 @@ bool crosses_borders(const Eigen::MatrixX2d& path, const std::vector<PartBorder>
   return false;
 }
 
+// The index in skeleton.nodes of the node with id `id` (which exists).
+size_t index_of(const Skeleton& s, int id) {
+  size_t i = 0;
+  while (s.nodes[i].id != id) ++i;
+  return i;
+}
+
 // Bone `b` oriented to leave node `id`.
 Skeleton::Bone leaving(Skeleton::Bone b, int id) {
   if (b.from == id) return b;
@@ -132,8 +139,7 @@ CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector
     const double r =
         old.radius.size() == old.path.rows() && old.radius(at) > 0 ? old.radius(at) : borders[j].thickness / 2;
     const auto at_end = [&](int id) {
-      size_t e = 0;
-      while (s.nodes[e].id != id) ++e;
+      const size_t e = index_of(s, id);
       const double d = (Eigen::Vector2d(s.nodes[e].x, s.nodes[e].y) - q).norm();
       const int k = out.joint[e];
       return d < 0.5 * r || (d < r && (k < 0 || shared_part(j, static_cast<size_t>(k)) >= 0));
@@ -165,11 +171,6 @@ void drop_still_connections(CorrectedSkeleton& out, const std::vector<PartBorder
   Skeleton& s = out.skeleton;
   std::vector<double> bend(bends.data(), bends.data() + bends.size());
   bend.resize(s.nodes.size(), std::numeric_limits<double>::quiet_NaN());
-  const auto index = [&](int id) {
-    size_t i = 0;
-    while (s.nodes[i].id != id) ++i;
-    return i;
-  };
   const auto loose = [&](size_t i) {
     return s.nodes[i].label == 'C' && out.joint[i] < 0 && bones_at(s, s.nodes[i].id).size() == 2;
   };
@@ -188,7 +189,7 @@ void drop_still_connections(CorrectedSkeleton& out, const std::vector<PartBorder
     for (const int b0 : two) {
       Skeleton::Bone run = leaving(s.bones[static_cast<size_t>(b0)], s.nodes[n].id);
       Eigen::MatrixX2d path = run.path;
-      size_t at = index(run.to);
+      size_t at = index_of(s, run.to);
       double arc = bone_length(run);
       while (loose(at) && at != n) {
         second = second || (arc <= span * s.nodes[n].radius && bend[at] > bend[n]);
@@ -199,7 +200,7 @@ void drop_still_connections(CorrectedSkeleton& out, const std::vector<PartBorder
         path.conservativeResize(path.rows() + run.path.rows() - 1, Eigen::NoChange);
         path.bottomRows(run.path.rows() - 1) = run.path.bottomRows(run.path.rows() - 1);
         arc += bone_length(run);
-        at = index(run.to);
+        at = index_of(s, run.to);
       }
       second = second || (out.joint[at] >= 0 && arc <= s.nodes[n].radius);
       paths.push_back(path);

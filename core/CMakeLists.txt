@@ -45,6 +45,7 @@ add_library(retarget2d_core
   src/motion/rigid_parts.cpp
   src/motion/hinged_parts.cpp
   src/motion/node_bends.cpp
+  src/motion/bending_connections.cpp
   src/motion/part_motions.cpp
   src/motion/part_borders.cpp
   src/motion/corrected_skeleton.cpp

@@ -1,3 +1,4 @@
+#include "retarget2d/motion/bending_connections.h"
 #include "retarget2d/motion/corrected_skeleton.h"
 #include "retarget2d/motion/node_bends.h"
 #include "motion/strip.h"
@@ -73,4 +74,39 @@ TEST(CorrectedSkeleton, AStillConnectionNodeBetweenAJointAndATipGoes) {
   CorrectedSkeleton unbounded{s.skeleton, {-1, -1, -1, -1}}; // the motion found no joint: it may not have moved
   drop_still_connections(unbounded, {border}, still);
   EXPECT_EQ(unbounded.skeleton.nodes.size(), 4u);
+}
+
+// A bend the parts left whole gets a connection node at it; a stiff strip none, a bend with a node none more.
+TEST(CorrectedSkeleton, ABendAlongABoneGetsAConnectionNode) {
+  const Strip s = strip();
+  std::vector<Eigen::MatrixX2d> bending, stiff;
+  for (int t = 0; t < 8; ++t) {
+    bending.push_back(test::bent(s.V, 0.35 * std::sin(t * M_PI / 4)));
+    stiff.push_back(s.V + Eigen::MatrixX2d::Constant(s.V.rows(), 2, 0.5 * t)); // moved, never bent
+  }
+  const std::vector<bool> used(bending.size(), true);
+  // Tip to tip in one bone.
+  Skeleton one;
+  one.nodes = {s.skeleton.nodes[0], s.skeleton.nodes[3]};
+  Skeleton::Bone bone{0, 0, 3, Eigen::MatrixX2d(99, 2), Eigen::VectorXd::Constant(99, 10)};
+  for (int k = 0; k < 99; ++k) bone.path.row(k) << 1 + k, 10;
+  one.bones = {bone};
+
+  CorrectedSkeleton c{one, {-1, -1}};
+  add_bending_connections(c, {}, s.V, s.F, bending, used);
+  ASSERT_EQ(c.skeleton.nodes.size(), 3u);
+  const Skeleton::Node& added = c.skeleton.nodes[2];
+  EXPECT_EQ(added.label, 'C');
+  EXPECT_NEAR(added.x, 50, 1.0);
+  EXPECT_EQ(c.joint, (std::vector<int>{-1, -1, CorrectedSkeleton::bend}));
+  ASSERT_EQ(c.skeleton.bones.size(), 2u);
+  EXPECT_DOUBLE_EQ(bone_length(c.skeleton.bones[0]) + bone_length(c.skeleton.bones[1]), 98.0);
+  EXPECT_EQ(bones_at(c.skeleton, added.id).size(), 2u);
+
+  CorrectedSkeleton straight{one, {-1, -1}};
+  add_bending_connections(straight, {}, s.V, s.F, stiff, used);
+  EXPECT_EQ(straight.skeleton.nodes.size(), 2u);
+  CorrectedSkeleton noded{s.skeleton, {-1, -1, -1, -1}}; // the bend has its node already
+  add_bending_connections(noded, {}, s.V, s.F, bending, used);
+  EXPECT_EQ(noded.skeleton.nodes.size(), 4u);
 }

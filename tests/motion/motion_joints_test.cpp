@@ -162,9 +162,9 @@ TEST(MotionJoints, TheProjectsMotionsFindTheirBendingJoints) {
   }
   std::cout << "bending joints found " << found << "/" << bending << ", limbs with more than one spurious node "
             << crowded_limbs << "\n";
-  // Measured: 84/90 (77/90 before the hinged parts; 80/94 while the bend was read without unwrapping: the
-  // walks' fetlocks, 9 degrees, counted as 358).
-  EXPECT_GE(found, 0.8 * bending);
+  // Measured: 86/90 (84 before bends along a bone got a node, 77 before the hinged parts; 80/94 while the
+  // bend was read without unwrapping: the walks' fetlocks, 9 degrees, counted as 358).
+  EXPECT_GE(found, 0.9 * bending);
   // The issue asks for none. Measured: one, the cat gallop's tail (three: two joints 5 and 6 % from its
   // root and the hip, and a node beside them); three limbs before still connection nodes were dropped
   // (the tails of the panther walk, the cat walk and the cat gallop).

@@ -133,35 +133,22 @@ CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector
       }
     }
     if (!std::isfinite(best)) continue;
-    const Skeleton::Bone old = s.bones[bone];
+    const Skeleton::Bone& passing = s.bones[bone];
     // Not at either end: within its radius of an end that sits on a joint of the same parts (that end is
     // this joint already), or within half of it (too close to tell).
     const double r =
-        old.radius.size() == old.path.rows() && old.radius(at) > 0 ? old.radius(at) : borders[j].thickness / 2;
+        passing.radius.size() == passing.path.rows() && passing.radius(at) > 0 ? passing.radius(at)
+                                                                                : borders[j].thickness / 2;
     const auto at_end = [&](int id) {
       const size_t e = index_of(s, id);
       const double d = (Eigen::Vector2d(s.nodes[e].x, s.nodes[e].y) - q).norm();
       const int k = out.joint[e];
       return d < 0.5 * r || (d < r && (k < 0 || shared_part(j, static_cast<size_t>(k)) >= 0));
     };
-    if (at_end(old.from) || at_end(old.to)) continue;
-    Skeleton::Node c{static_cast<int>(s.nodes.size()), q.x(), q.y(), 'C', r};
-    for (const auto& n : s.nodes) c.id = std::max(c.id, n.id + 1);
-    s.nodes.push_back(c);
+    if (at_end(passing.from) || at_end(passing.to)) continue;
+    split_bone(s, bone, at, q, r);
     out.joint.push_back(static_cast<int>(j));
     take(j, reach * r);
-    Skeleton::Bone first = old, second = old;
-    first.to = c.id, second.from = c.id;
-    first.path = old.path.topRows(at + 1), second.path = old.path.bottomRows(old.path.rows() - at);
-    first.path.row(at) << q.x(), q.y();
-    second.path.row(0) << q.x(), q.y();
-    if (old.radius.size() == old.path.rows())
-      first.radius = old.radius.head(at + 1), second.radius = old.radius.tail(old.path.rows() - at);
-    int next_id = 0;
-    for (const auto& b : s.bones) next_id = std::max(next_id, b.id + 1);
-    second.id = next_id;
-    s.bones[bone] = first;
-    s.bones.push_back(second);
   }
   return out;
 }

@@ -2,6 +2,7 @@
 
 #include "retarget2d/mesh/cotan_laplacian.h"
 #include "retarget2d/mesh/mesh_mask.h"
+#include "retarget2d/motion/bending_connections.h"
 #include "retarget2d/motion/hinged_parts.h"
 #include "retarget2d/motion/node_bends.h"
 #include "retarget2d/motion/part_motions.h"
@@ -53,6 +54,7 @@ MotionJoints motion_joints(const Sequence& sequence, const MotionJointsOptions& 
   drop_still_connections(out.corrected, out.borders,
                          node_bends(V0, F, sequence.frames, out.distance.frame_used, out.corrected.skeleton),
                          o.still);
+  add_bending_connections(out.corrected, out.borders, V0, F, sequence.frames, out.distance.frame_used, o.borders.turn);
   out.tracks = skeleton_tracks(sequence.base, out.parts, motions, out.borders, out.corrected);
   return out;
 }

@@ -1,6 +1,7 @@
 #include "retarget2d/transfer/reference_joints.h"
 
 #include "retarget2d/matching/skeleton_graph.h"
+#include "retarget2d/motion/corrected_skeleton.h"
 
 #include <algorithm>
 
@@ -49,7 +50,7 @@ Skeleton with_reference_joints(const Skeleton& target, const Skeleton& reference
   int next_id = 0;
   for (const auto& n : out.nodes) next_id = std::max(next_id, n.id + 1);
   for (size_t r = 0; r < reference.nodes.size(); ++r) {
-    if (r >= joint.size() || joint[r] < 0 || matched[r] || gr.next[r].size() != 2) continue;
+    if (r >= joint.size() || joint[r] == CorrectedSkeleton::none || matched[r] || gr.next[r].size() != 2) continue;
     const std::vector<int> up = chain_to(gr, static_cast<int>(r), gr.next[r][0].to, matched),
                            down = chain_to(gr, static_cast<int>(r), gr.next[r][1].to, matched);
     if (up.empty() || down.empty()) continue;

@@ -8,8 +8,11 @@ namespace retarget2d {
 
 // A skeleton corrected by the motion's joints (method 1.2, paper Fig. 5).
 struct CorrectedSkeleton {
+  static constexpr int none = -1, bend = -2;
   Skeleton skeleton;
-  std::vector<int> joint; // per node (same order): the border it sits on, -1 where no motion joint is
+  // Per node (same order): the border it sits on; `bend` where the shape bends along a bone inside one part
+  // (add_bending_connections); `none` where the motion found no joint.
+  std::vector<int> joint;
 };
 
 // Moves each junction and connection node to the nearest joint within `reach` times its radius (ends stay:

@@ -35,4 +35,9 @@ std::vector<int> bones_at(const Skeleton& skeleton, int id);
 // The node with id `id`; throws std::out_of_range when there is none.
 const Skeleton::Node& node(const Skeleton& skeleton, int id);
 
+// Splits bone `bone` (an index into skeleton.bones) at its path point `at` (0 < at < #P - 1) with a new
+// connection node at q, of radius `radius`, that point moved onto it: the first half keeps the bone's
+// place and id, the second is appended with a new id. Returns the new node's id.
+int split_bone(Skeleton& skeleton, size_t bone, Eigen::Index at, const Eigen::Vector2d& q, double radius);
+
 } // namespace retarget2d

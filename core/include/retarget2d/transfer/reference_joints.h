@@ -13,7 +13,7 @@ namespace retarget2d {
 // matched neighbours either way), unless a target node lies within two of the target's half-thicknesses of
 // that point. Each reference bone's turn goes to one target bone; a joint the target lacks spread its turn
 // over a longer bone (the horse's far hock, found by its gallop, over the target's whole lower leg).
-//   reference  the corrected skeleton;  joint  per reference node, its motion joint or -1
+//   reference  the corrected skeleton;  joint  per reference node, CorrectedSkeleton::joint
 //   match      reference to target, as matched
 //   stems      the target's slit stems: a leg's first node below the parting becomes a new node put there
 Skeleton with_reference_joints(const Skeleton& target, const Skeleton& reference, const std::vector<int>& joint,

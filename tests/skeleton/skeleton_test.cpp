@@ -28,3 +28,31 @@ TEST(Skeleton, LabelsByDegreeAndWritesTheInterfaceFormat) {
   EXPECT_EQ(j["bones"][3]["from"], 3);
   EXPECT_EQ(j["bones"][3]["path"][1][0].get<double>(), 40.0);
 }
+
+// Splitting a bone: the new node where asked, the two halves meeting there with their radii, new ids.
+TEST(Skeleton, SplitBoneMakesTwoBonesThroughANewConnectionNode) {
+  Skeleton s;
+  s.nodes = {{0, 0, 0, 'E', 2}, {7, 4, 0, 'E', 2}};
+  Skeleton::Bone b{3, 0, 7, Eigen::MatrixX2d(5, 2), Eigen::Vector<double, 5>(1, 2, 3, 4, 5)};
+  b.path << 0, 0, 1, 0, 2, 0, 3, 0, 4, 0;
+  s.bones = {b};
+  const int id = split_bone(s, 0, 2, Eigen::Vector2d(2, 1), 3);
+  EXPECT_EQ(id, 8);
+  const Skeleton::Node& c = node(s, id);
+  EXPECT_EQ(c.label, 'C');
+  EXPECT_EQ(Eigen::Vector2d(c.x, c.y), Eigen::Vector2d(2, 1));
+  ASSERT_EQ(s.bones.size(), 2u);
+  const Skeleton::Bone &first = s.bones[0], &second = s.bones[1];
+  EXPECT_EQ(first.id, 3);
+  EXPECT_EQ(second.id, 4);
+  EXPECT_EQ(std::make_pair(first.from, first.to), std::make_pair(0, 8));
+  EXPECT_EQ(std::make_pair(second.from, second.to), std::make_pair(8, 7));
+  EXPECT_EQ(first.path.rows(), 3);
+  EXPECT_EQ(second.path.rows(), 3);
+  EXPECT_EQ(Eigen::Vector2d(first.path.row(2)), Eigen::Vector2d(2, 1));
+  EXPECT_EQ(Eigen::Vector2d(second.path.row(0)), Eigen::Vector2d(2, 1));
+  EXPECT_EQ(first.radius, Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(second.radius, Eigen::Vector3d(3, 4, 5));
+  label_by_degree(s);
+  EXPECT_EQ(node(s, id).label, 'C');
+}

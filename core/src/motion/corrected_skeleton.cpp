@@ -159,7 +159,7 @@ void drop_still_connections(CorrectedSkeleton& out, const std::vector<PartBorder
   std::vector<double> bend(bends.data(), bends.data() + bends.size());
   bend.resize(s.nodes.size(), std::numeric_limits<double>::quiet_NaN());
   const auto loose = [&](size_t i) {
-    return s.nodes[i].label == 'C' && out.joint[i] < 0 && bones_at(s, s.nodes[i].id).size() == 2;
+    return s.nodes[i].label == 'C' && out.joint[i] == CorrectedSkeleton::none && bones_at(s, s.nodes[i].id).size() == 2;
   };
   for (size_t n = 0; n < s.nodes.size();) {
     if (!loose(n)) {
@@ -189,13 +189,14 @@ void drop_still_connections(CorrectedSkeleton& out, const std::vector<PartBorder
         arc += bone_length(run);
         at = index_of(s, run.to);
       }
-      second = second || (out.joint[at] >= 0 && arc <= s.nodes[n].radius);
+      second = second || (out.joint[at] != CorrectedSkeleton::none && arc <= s.nodes[n].radius);
       paths.push_back(path);
       ends.push_back(at);
     }
-    const auto bounded = [&](size_t e) { return out.joint[e] >= 0 || s.nodes[e].label == 'E'; };
+    const auto joint = [&](size_t e) { return out.joint[e] != CorrectedSkeleton::none; };
+    const auto bounded = [&](size_t e) { return joint(e) || s.nodes[e].label == 'E'; };
     const bool rigid = ends[0] != ends[1] && bounded(ends[0]) && bounded(ends[1]) &&
-                       (out.joint[ends[0]] >= 0 || out.joint[ends[1]] >= 0) &&
+                       (joint(ends[0]) || joint(ends[1])) &&
                        !crosses_borders(paths[0], borders, out.joint[ends[0]], out.joint[ends[1]]) &&
                        !crosses_borders(paths[1], borders, out.joint[ends[0]], out.joint[ends[1]]);
     if (!rigid || !(bend[n] < still || second)) {

@@ -54,7 +54,8 @@ MotionJoints motion_joints(const Sequence& sequence, const MotionJointsOptions& 
   drop_still_connections(out.corrected, out.borders,
                          node_bends(V0, F, sequence.frames, out.distance.frame_used, out.corrected.skeleton),
                          o.still);
-  add_bending_connections(out.corrected, out.borders, V0, F, sequence.frames, out.distance.frame_used, o.borders.turn);
+  add_bending_connections(out.corrected, out.borders, V0, F, sequence.frames, out.distance.frame_used,
+                          o.borders.turn);
   out.tracks = skeleton_tracks(sequence.base, out.parts, motions, out.borders, out.corrected);
   return out;
 }

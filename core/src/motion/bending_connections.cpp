@@ -37,6 +37,7 @@ void add_bending_connections(CorrectedSkeleton& corrected, const std::vector<Par
     todo.pop_back();
     const Skeleton::Bone& b = s.bones[bi];
     const Eigen::Index P = b.path.rows();
+    if (P < 3) continue;
     const Skeleton::Node &nf = node(s, b.from), &nt = node(s, b.to);
     const Eigen::Vector2d pf(nf.x, nf.y), pt(nt.x, nt.y);
     Eigen::VectorXd arc(P), radius(P);

@@ -3,6 +3,7 @@
 #include "retarget2d/motion/motion_joints.h"
 #include "retarget2d/render/contact_sheet.h"
 #include "retarget2d/render/parts_overlay.h"
+#include "retarget2d/synth/motion.h"
 #include "support/test_support.h"
 
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -105,6 +107,62 @@ std::pair<int, double> nearest(const Skeleton& s, const Eigen::Vector2d& p) {
   return best;
 }
 
+// The measure on one motion: its bending ground-truth joints with a corrected node within 4 % of
+// the height (each followed through the frames), and the spurious nodes, per limb.
+struct Score {
+  int bending = 0, found = 0, spurious = 0;
+  bool crowded = false; // a limb with more than one spurious node
+};
+
+Score judge(const std::string& dir, const std::string& name) {
+  const Sequence s = read_sequence(dir);
+  const Truth t = truth(dir);
+  const MotionJoints m = motion_joints(s);
+  const double h = height(s);
+  Score out;
+  out.bending = static_cast<int>(t.bending.size());
+  std::string missed;
+  for (const int j : t.bending) {
+    const auto [n, d] = nearest(m.corrected.skeleton, t.base[static_cast<size_t>(j)]);
+    if (d > 0.04 * h) {
+      missed += " " + t.names[static_cast<size_t>(j)] + "(" + std::to_string(static_cast<int>(100 * d / h)) + "%)";
+      continue;
+    }
+    ++out.found;
+    double error = 0;
+    for (size_t f = 0; f < s.frames.size(); ++f)
+      error += (m.tracks[f].row(n).transpose() - t.frames[f][static_cast<size_t>(j)]).norm() / s.frames.size();
+    EXPECT_LT(error, 0.05 * h) << name << " " << t.names[static_cast<size_t>(j)] << " is not followed";
+  }
+  // Spurious: junction and connection nodes far from every ground-truth joint, each on the limb of the
+  // ground-truth bone nearest to it.
+  std::map<int, int> per_limb;
+  for (const auto& node : m.corrected.skeleton.nodes) {
+    const Eigen::Vector2d q(node.x, node.y);
+    bool near = false;
+    for (const auto& p : t.base) near = near || (q - p).norm() < 0.04 * h;
+    if (node.label == 'E' || near) continue;
+    double best = INFINITY;
+    int limb = -1;
+    for (const auto& [a, b] : t.bones) {
+      const Eigen::Vector2d u = t.base[static_cast<size_t>(a)], d = t.base[static_cast<size_t>(b)] - u;
+      const double d2 = (u + std::clamp((q - u).dot(d) / d.squaredNorm(), 0.0, 1.0) * d - q).norm();
+      if (d2 < best) best = d2, limb = std::max(t.limb[static_cast<size_t>(a)], t.limb[static_cast<size_t>(b)]);
+    }
+    ++out.spurious, ++per_limb[limb];
+  }
+  std::string crowded;
+  for (const auto& [limb, count] : per_limb)
+    if (count > 1)
+      crowded += " " + (limb < 0 ? std::string("trunk") : t.names[static_cast<size_t>(limb)]) + "(" +
+                 std::to_string(count) + ")";
+  out.crowded = !crowded.empty();
+  std::cout << name << ": bending joints found " << out.found << "/" << out.bending << ", spurious nodes "
+            << out.spurious << (crowded.empty() ? "" : ", more than one on:") << crowded << ", parts "
+            << m.parts.maxCoeff() + 1 << (missed.empty() ? "" : "; missed:") << missed << "\n";
+  return out;
+}
+
 } // namespace
 
 // The measure on the project's own motions: every ground-truth joint that bends has a corrected
@@ -113,52 +171,9 @@ TEST(MotionJoints, TheProjectsMotionsFindTheirBendingJoints) {
   int bending = 0, found = 0, crowded_limbs = 0;
   for (const std::string name : {"horse-walk", "horse-gallop", "panther-walk", "panther-gallop", "camel-walk",
                                  "camel-gallop", "cat-walk", "cat-gallop"}) {
-    const Sequence s = read_sequence(kMotions + name);
-    const Truth t = truth(kMotions + name);
-    const MotionJoints m = motion_joints(s);
-    const double h = height(s);
-    std::string missed;
-    int here = 0;
-    for (const int j : t.bending) {
-      const auto [n, d] = nearest(m.corrected.skeleton, t.base[static_cast<size_t>(j)]);
-      if (d > 0.04 * h) {
-        missed += " " + t.names[static_cast<size_t>(j)] + "(" + std::to_string(static_cast<int>(100 * d / h)) + "%)";
-        continue;
-      }
-      ++here;
-      double error = 0;
-      for (size_t f = 0; f < s.frames.size(); ++f)
-        error += (m.tracks[f].row(n).transpose() - t.frames[f][static_cast<size_t>(j)]).norm() / s.frames.size();
-      EXPECT_LT(error, 0.05 * h) << name << " " << t.names[static_cast<size_t>(j)] << " is not followed";
-    }
-    // Spurious: junction and connection nodes far from every ground-truth joint, each on the limb of the
-    // ground-truth bone nearest to it.
-    std::map<int, int> per_limb;
-    int spurious = 0;
-    for (const auto& node : m.corrected.skeleton.nodes) {
-      const Eigen::Vector2d q(node.x, node.y);
-      bool near = false;
-      for (const auto& p : t.base) near = near || (q - p).norm() < 0.04 * h;
-      if (node.label == 'E' || near) continue;
-      double best = INFINITY;
-      int limb = -1;
-      for (const auto& [a, b] : t.bones) {
-        const Eigen::Vector2d u = t.base[static_cast<size_t>(a)], d = t.base[static_cast<size_t>(b)] - u;
-        const double d2 = (u + std::clamp((q - u).dot(d) / d.squaredNorm(), 0.0, 1.0) * d - q).norm();
-        if (d2 < best) best = d2, limb = std::max(t.limb[static_cast<size_t>(a)], t.limb[static_cast<size_t>(b)]);
-      }
-      ++spurious, ++per_limb[limb];
-    }
-    std::string crowded;
-    for (const auto& [limb, count] : per_limb)
-      if (count > 1) crowded += " " + (limb < 0 ? std::string("trunk") : t.names[static_cast<size_t>(limb)]) + "(" +
-                                std::to_string(count) + ")";
-    std::cout << name << ": bending joints found " << here << "/" << t.bending.size() << ", spurious nodes " << spurious
-              << (crowded.empty() ? "" : ", more than one on:") << crowded << ", parts " << m.parts.maxCoeff() + 1
-              << (missed.empty() ? "" : "; missed:") << missed << "\n";
-    crowded_limbs += !crowded.empty();
-    EXPECT_LE(spurious, 6) << name;
-    bending += static_cast<int>(t.bending.size()), found += here;
+    const Score score = judge(kMotions + name, name);
+    EXPECT_LE(score.spurious, 6) << name;
+    bending += score.bending, found += score.found, crowded_limbs += score.crowded;
   }
   std::cout << "bending joints found " << found << "/" << bending << ", limbs with more than one spurious node "
             << crowded_limbs << "\n";
@@ -169,6 +184,30 @@ TEST(MotionJoints, TheProjectsMotionsFindTheirBendingJoints) {
   // root and the hip, and a node beside them); three limbs before still connection nodes were dropped
   // (the tails of the panther walk, the cat walk and the cat gallop).
   EXPECT_LE(crowded_limbs, 1);
+}
+
+// The same measure on the generator's other animals, which no default was chosen on: how far the joints
+// stage holds on motions it has not seen.
+TEST(MotionJoints, TheGeneratorsOtherAnimalsFindTheirBendingJoints) {
+  const test::TempDir tmp;
+  int bending = 0, found = 0, crowded_limbs = 0; // crowded_limbs: motions with a crowded limb
+  for (const std::string animal : {"goat", "deer", "lion", "wolf"})
+    for (const std::string gait : {"walk", "gallop"}) {
+      const std::string name = animal + "-" + gait;
+      std::filesystem::create_directories(tmp.file(name));
+      write_motion(make_motion(animal, gait), tmp.file(name));
+      const Score score = judge(tmp.file(name), name);
+      EXPECT_LE(score.spurious, 10) << name;
+      bending += score.bending, found += score.found, crowded_limbs += score.crowded;
+    }
+  std::cout << "other animals: bending joints found " << found << "/" << bending
+            << ", limbs with more than one spurious node " << crowded_limbs << "\n";
+  // Measured: 77/86; the misses are the near shoulders of the lion and the wolf, the wolf's hip and bushy
+  // tail, and joints of a far leg whose skeleton merges with the near one (the goat walk's far hock).
+  // Motions with a crowded limb: 2 (the lion gallop's tail; the wolf gallop's tail and near shoulder);
+  // spurious nodes at most 9 (the wolf gallop).
+  EXPECT_GE(found, 0.85 * bending);
+  EXPECT_LE(crowded_limbs, 3);
 }
 
 TEST(MotionJoints, TheJointsDoNotDependOnHowTheMotionWasMade) {

@@ -24,7 +24,7 @@ endfunction()
 
 retarget2d_test(test_image image/read_image_test.cpp image/foreground_mask_test.cpp)
 retarget2d_test(test_mesh mesh/outline_test.cpp mesh/triangulate_outline_test.cpp mesh/mesh_from_image_test.cpp
-  mesh/real_data_test.cpp mesh/cotan_laplacian_test.cpp mesh/untangle_test.cpp mesh/mesh_mask_test.cpp)
+  mesh/face_locator_test.cpp mesh/real_data_test.cpp mesh/cotan_laplacian_test.cpp mesh/untangle_test.cpp mesh/mesh_mask_test.cpp)
 retarget2d_test(test_io io/mesh_io_test.cpp io/sequence_io_test.cpp io/skeleton_json_test.cpp)
 retarget2d_test(test_render render/mesh_overlay_test.cpp render/render_textured_test.cpp)
 retarget2d_test(test_skeleton skeleton/skeleton_test.cpp skeleton/curve_evolution_test.cpp skeleton/node_labels_test.cpp

@@ -90,4 +90,9 @@ FaceLocator::Hit FaceLocator::locate(const Eigen::Vector2d& p) const {
   return best;
 }
 
+Eigen::Vector2d FaceLocator::carried(const Hit& hit, const Eigen::MatrixX2d& V) const {
+  return hit.bary(0) * V.row(F_(hit.face, 0)).transpose() + hit.bary(1) * V.row(F_(hit.face, 1)).transpose() +
+         hit.bary(2) * V.row(F_(hit.face, 2)).transpose();
+}
+
 } // namespace retarget2d

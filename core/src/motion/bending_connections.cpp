@@ -19,10 +19,6 @@ void add_bending_connections(CorrectedSkeleton& corrected, const std::vector<Par
   if (F.rows() == 0) return;
   Skeleton& s = corrected.skeleton;
   const FaceLocator locator(V0, F);
-  const auto at = [&](const FaceLocator::Hit& h, const Eigen::MatrixX2d& V) {
-    return Eigen::Vector2d(h.bary(0) * V.row(F(h.face, 0)) + h.bary(1) * V.row(F(h.face, 1)) +
-                           h.bary(2) * V.row(F(h.face, 2)));
-  };
   // What each node bends: as read here where it can be, else its joint's turn.
   const Eigen::VectorXd read = node_bends(V0, F, frames, used, s, span);
   std::vector<double> bend(s.nodes.size(), 0);
@@ -60,7 +56,7 @@ void add_bending_connections(CorrectedSkeleton& corrected, const std::vector<Par
       std::vector<RigidSums> ps(static_cast<size_t>(P) + 1);
       for (size_t k = 0; k < static_cast<size_t>(P); ++k) {
         ps[k + 1] = ps[k];
-        if (free[k + 1] > free[k]) ps[k + 1].add(at(hits[k], V0), at(hits[k], frames[t]));
+        if (free[k + 1] > free[k]) ps[k + 1].add(locator.carried(hits[k], V0), locator.carried(hits[k], frames[t]));
       }
       prefix.push_back(std::move(ps));
     }

@@ -39,19 +39,16 @@ Eigen::VectorXd node_bends(const Eigen::MatrixX2d& V0, const Eigen::MatrixX3i& F
       }
     }
     if (sides[0].size() < 2 || sides[1].size() < 2) continue;
-    const auto at = [&](const FaceLocator::Hit& h, const Eigen::MatrixX2d& V) {
-      return Eigen::Vector2d(h.bary(0) * V.row(F(h.face, 0)) + h.bary(1) * V.row(F(h.face, 1)) +
-                             h.bary(2) * V.row(F(h.face, 2)));
-    };
     std::vector<Eigen::Vector2d> rest[2];
     for (int side = 0; side < 2; ++side)
-      for (const auto& h : sides[side]) rest[side].push_back(at(h, V0));
+      for (const auto& h : sides[side]) rest[side].push_back(locator.carried(h, V0));
     double lo = 0, hi = 0;
     for (size_t t = 0; t < frames.size(); ++t) {
       if (!used[t]) continue;
       RigidSums s[2];
       for (int side = 0; side < 2; ++side)
-        for (size_t i = 0; i < sides[side].size(); ++i) s[side].add(rest[side][i], at(sides[side][i], frames[t]));
+        for (size_t i = 0; i < sides[side].size(); ++i)
+          s[side].add(rest[side][i], locator.carried(sides[side][i], frames[t]));
       const double a = std::remainder(s[1].angle() - s[0].angle(), 2 * M_PI);
       lo = std::min(lo, a), hi = std::max(hi, a);
     }

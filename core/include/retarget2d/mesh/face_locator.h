@@ -19,6 +19,9 @@ public:
   };
   // The triangle holding p; outside the mesh, the nearest one (searched ring by ring outwards).
   Hit locate(const Eigen::Vector2d& p) const;
+  // Where a hit lies when the triangles move to positions V (#V by 2, the same vertices): the point a
+  // triangle carries along.
+  Eigen::Vector2d carried(const Hit& hit, const Eigen::MatrixX2d& V) const;
 
 private:
   const Eigen::MatrixX2d V_;

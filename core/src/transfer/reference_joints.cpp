@@ -47,8 +47,6 @@ Skeleton with_reference_joints(const Skeleton& target, const Skeleton& reference
     const size_t r = static_cast<size_t>(gr.index.at(p.reference));
     partner[r] = p.target, matched[r] = true;
   }
-  int next_id = 0;
-  for (const auto& n : out.nodes) next_id = std::max(next_id, n.id + 1);
   for (size_t r = 0; r < reference.nodes.size(); ++r) {
     if (r >= joint.size() || joint[r] == CorrectedSkeleton::none || matched[r] || gr.next[r].size() != 2) continue;
     const std::vector<int> up = chain_to(gr, static_cast<int>(r), gr.next[r][0].to, matched),
@@ -79,7 +77,7 @@ Skeleton with_reference_joints(const Skeleton& target, const Skeleton& reference
         left -= link->length;
         continue;
       }
-      Skeleton::Bone bone = out.bones[static_cast<size_t>(link->bone)];
+      const Skeleton::Bone bone = out.bones[static_cast<size_t>(link->bone)];
       // The path point at `left` from the chain's side of the bone.
       const bool forward = gt.index.at(bone.from) == path[k - 1];
       const Eigen::Index m = bone.path.rows();
@@ -96,23 +94,15 @@ Skeleton with_reference_joints(const Skeleton& target, const Skeleton& reference
       bool near = false;
       for (const auto& n : out.nodes) near = near || (Eigen::Vector2d(n.x, n.y) - point).norm() < 2 * r;
       if (near || r <= 0) break;
-      const Skeleton::Node added{next_id++, point.x(), point.y(), 'C', r};
-      out.nodes.push_back(added);
-      Skeleton::Bone tail = bone;
-      bone.to = added.id, bone.path = bone.path.topRows(at + 1).eval();
-      bone.radius = bone.radius.head(at + 1).eval();
-      tail.from = added.id, tail.path = tail.path.bottomRows(m - at).eval();
-      tail.radius = tail.radius.tail(m - at).eval();
-      out.bones[static_cast<size_t>(link->bone)] = bone;
+      const int added = split_bone(out, static_cast<size_t>(link->bone), at, point, r);
       // A leg's first node below where a slit stem parts is now the new one.
+      const int from = bone.from, to = bone.to;
       for (LegStem& stem : stems) {
-        const bool at_part = bone.from == stem.part || tail.to == stem.part;
-        const int below = bone.from == stem.part ? tail.to : bone.from;
-        if (at_part && stem.leg_a == below) stem.leg_a = added.id;
-        if (at_part && stem.leg_b == below) stem.leg_b = added.id;
+        const bool at_part = from == stem.part || to == stem.part;
+        const int below = from == stem.part ? to : from;
+        if (at_part && stem.leg_a == below) stem.leg_a = added;
+        if (at_part && stem.leg_b == below) stem.leg_b = added;
       }
-      tail.id = static_cast<int>(out.bones.size());
-      out.bones.push_back(tail);
       break;
     }
   }

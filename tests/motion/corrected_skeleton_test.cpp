@@ -110,3 +110,41 @@ TEST(CorrectedSkeleton, ABendAlongABoneGetsAConnectionNode) {
   add_bending_connections(noded, {}, s.V, s.F, bending, used);
   EXPECT_EQ(noded.skeleton.nodes.size(), 4u);
 }
+
+// A joint read twice, between one part and the two halves of a region a seam splits, is one joint: the
+// junction goes to the reads' mean weighted by turn and takes both. A read of other parts, and one further
+// than half the node's reach, stay apart.
+TEST(CorrectedSkeleton, AJointReadTwiceAcrossASeamIsOneJoint) {
+  Skeleton s; // a junction at the origin, radius 20, and three tips
+  s.nodes = {{0, 0, 0, 'A', 20}, {1, -50, 0, 'E', 5}, {2, 50, 0, 'E', 5}, {3, 0, 50, 'E', 5}};
+  for (int b = 0; b < 3; ++b) {
+    const Eigen::Vector2d end(s.nodes[b + 1].x, s.nodes[b + 1].y);
+    Skeleton::Bone bone{b, 0, b + 1, Eigen::MatrixX2d(51, 2), Eigen::VectorXd::Constant(51, 10)};
+    for (int k = 0; k <= 50; ++k) bone.path.row(k) = (k / 50.0) * end.transpose();
+    s.bones.push_back(bone);
+  }
+  const auto border = [](int a, int b, double x, double y, double turn, bool joint) {
+    PartBorder p;
+    p.a = a, p.b = b, p.point = {x, y}, p.thickness = 40, p.turn = turn, p.joint = joint;
+    return p;
+  };
+  const std::vector<PartBorder> borders = {
+      border(1, 2, 4, 0, 30, true),    // the nearest read: part 1 against part 2
+      border(0, 1, -6, 0, 10, true),   // part 1 against part 0, which a seam joins to part 2
+      border(0, 2, 0, -30, 0, false),  // the seam
+      border(1, 3, 0, 8, 40, true),    // part 1 against part 3: another joint
+      border(1, 4, 0, -15, 20, true),  // part 1 against part 4, seamed to 2 too, but 15 from the node
+      border(2, 4, 30, -30, 0, false), // that seam
+  };
+  const Eigen::VectorXd areas = Eigen::VectorXd::Constant(5, 1e6);
+  const CorrectedSkeleton c = corrected_skeleton(s, borders, areas);
+  ASSERT_EQ(c.skeleton.nodes.size(), 4u); // nothing added: the other joints lie at the junction
+  EXPECT_EQ(c.joint[0], 0);
+  EXPECT_NEAR(c.skeleton.nodes[0].x, (30 * 4 + 10 * -6) / 40.0, 1e-9);
+  EXPECT_NEAR(c.skeleton.nodes[0].y, 0, 1e-9);
+  EXPECT_NEAR(c.skeleton.bones[0].path(0, 0), 1.5, 1e-9); // the bones start where the node went
+
+  std::vector<PartBorder> unseamed = borders;
+  unseamed[2].joint = unseamed[5].joint = true, unseamed[2].turn = unseamed[5].turn = 1; // no seams: no pool
+  EXPECT_NEAR(corrected_skeleton(s, unseamed, areas).skeleton.nodes[0].x, 4, 1e-9);
+}

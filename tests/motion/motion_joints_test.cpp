@@ -177,11 +177,12 @@ TEST(MotionJoints, TheProjectsMotionsFindTheirBendingJoints) {
   }
   std::cout << "bending joints found " << found << "/" << bending << ", limbs with more than one spurious node "
             << crowded_limbs << "\n";
-  // Measured: 86/90 (84 before bends along a bone got a node, 77 before the hinged parts; 80/94 while the
+  // Measured: 88/90 (86 before a joint read twice across a seam was taken once, at the reads' mean: the
+  // gallops' hips; 84 before bends along a bone got a node, 77 before the hinged parts; 80/94 while the
   // bend was read without unwrapping: the walks' fetlocks, 9 degrees, counted as 358).
   EXPECT_GE(found, 0.9 * bending);
-  // The issue asks for none. Measured: one, the cat gallop's tail (three: two joints 5 and 6 % from its
-  // root and the hip, and a node beside them); three limbs before still connection nodes were dropped
+  // The issue asks for none. Measured: one, the cat gallop's tail (two nodes, 5 and 10 % from its root;
+  // three before the hip's reads were pooled); three limbs before still connection nodes were dropped
   // (the tails of the panther walk, the cat walk and the cat gallop).
   EXPECT_LE(crowded_limbs, 1);
 }
@@ -202,10 +203,11 @@ TEST(MotionJoints, TheGeneratorsOtherAnimalsFindTheirBendingJoints) {
     }
   std::cout << "other animals: bending joints found " << found << "/" << bending
             << ", limbs with more than one spurious node " << crowded_limbs << "\n";
-  // Measured: 77/86; the misses are the near shoulders of the lion and the wolf, the wolf's hip and bushy
-  // tail, and joints of a far leg whose skeleton merges with the near one (the goat walk's far hock).
-  // Motions with a crowded limb: 2 (the lion gallop's tail; the wolf gallop's tail and near shoulder);
-  // spurious nodes at most 9 (the wolf gallop).
+  // Measured: 78/86 (77 before the hip's reads were pooled: the wolf gallop's); the misses are the near
+  // shoulders of the lion (both gaits) and the wolf gallop, the wolf's bushy tail, joints of a far leg whose skeleton
+  // merges with the near one (the goat walk's far hock, the deer walk's far knee) and the goat walk's near
+  // elbow. Motions with a crowded limb: 2 (the lion gallop's tail; the wolf gallop's tail and near
+  // shoulder); spurious nodes at most 8 (the wolf gallop).
   EXPECT_GE(found, 0.85 * bending);
   EXPECT_LE(crowded_limbs, 3);
 }

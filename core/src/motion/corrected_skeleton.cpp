@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <numeric>
 
 namespace retarget2d {
 namespace {
@@ -76,6 +77,36 @@ CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector
     }
     taken[j] = true;
   };
+  // Parts a seam joins (a border that is no joint: one surface sliding along another) are one side of a
+  // joint: a joint between one part and both halves of a seamed region is the same joint read twice (the
+  // panther's hip, where the rump meets the trunk and the piece of back the near thigh's seam cuts off it).
+  std::vector<int> side(static_cast<size_t>(areas.size()));
+  std::iota(side.begin(), side.end(), 0);
+  const auto root = [&](int p) {
+    while (side[static_cast<size_t>(p)] != p) p = side[static_cast<size_t>(p)];
+    return p;
+  };
+  for (const auto& b : borders)
+    if (!b.joint) side[static_cast<size_t>(root(b.a))] = root(b.b);
+  const auto across = [&](size_t j, int p) { return root(borders[j].a == p ? borders[j].b : borders[j].a); };
+  // Where a node at p (reach r) takes joint j: the mean, weighted by turn, of j and every joint within half
+  // of r that reads the same (each found from one that does), all of them taken. Further off it is another
+  // joint: the walking cat's legs fold against each other 72 pixels above its hind junction (157 degrees).
+  const auto pooled = [&](size_t j, const Eigen::Vector2d& p, double r) {
+    std::vector<size_t> same{j};
+    for (size_t i = 0; i < same.size(); ++i)
+      for (size_t k = 0; k < borders.size(); ++k) {
+        if (!borders[k].joint || taken[k] || (borders[k].point - p).norm() > 0.5 * r ||
+            std::find(same.begin(), same.end(), k) != same.end())
+          continue;
+        const int part = shared_part(same[i], k);
+        if (part >= 0 && across(same[i], part) == across(k, part)) same.push_back(k);
+      }
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    double weight = 0;
+    for (const size_t k : same) sum += borders[k].turn * borders[k].point, weight += borders[k].turn, taken[k] = true;
+    return weight > 0 ? Eigen::Vector2d(sum / weight) : borders[j].point;
+  };
 
   // Nearest pairs first, so two nodes never claim one joint and a node takes its closest.
   struct Candidate {
@@ -102,8 +133,10 @@ CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector
     if (out.joint[c.node] >= 0 || taken[c.border]) continue;
     out.joint[c.node] = static_cast<int>(c.border);
     auto& n = s.nodes[c.node];
-    take(c.border, reach * radius(n.radius, borders[c.border]));
-    n.x = borders[c.border].point.x(), n.y = borders[c.border].point.y();
+    const double r = reach * radius(n.radius, borders[c.border]);
+    const Eigen::Vector2d at = pooled(c.border, Eigen::Vector2d(n.x, n.y), r);
+    take(c.border, r);
+    n.x = at.x(), n.y = at.y();
     for (auto& b : s.bones) {
       if (b.from == n.id) b.path.row(0) << n.x, n.y;
       if (b.to == n.id) b.path.row(b.path.rows() - 1) << n.x, n.y;

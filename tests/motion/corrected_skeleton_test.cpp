@@ -12,17 +12,17 @@ using namespace retarget2d;
 namespace {
 
 // The shared strip (100 by 20) and a skeleton along its middle: tips at x = 1 and 99, connection nodes at
-// its bend (x = 50) and on the stiff right part (x = 80), radius 10.
+// its bend (x = 50) and on the stiff right part (x = `loose`, 80 unless given), radius 10.
 struct Strip {
   Eigen::MatrixX2d V;
   Eigen::MatrixX3i F;
   Skeleton skeleton;
 };
 
-Strip strip() {
+Strip strip(double loose = 80) {
   Strip s;
   mesh_to_matrices(test::strip().base, s.V, s.F);
-  const double xs[] = {1, 50, 80, 99};
+  const double xs[] = {1, 50, loose, 99};
   for (int n = 0; n < 4; ++n) s.skeleton.nodes.push_back({n, xs[n], 10, n == 0 || n == 3 ? 'E' : 'C', 10});
   for (int b = 0; b < 3; ++b) {
     const int count = static_cast<int>(xs[b + 1] - xs[b]) + 1;
@@ -74,6 +74,14 @@ TEST(CorrectedSkeleton, AStillConnectionNodeBetweenAJointAndATipGoes) {
   CorrectedSkeleton unbounded{s.skeleton, {-1, -1, -1, -1}}; // the motion found no joint: it may not have moved
   drop_still_connections(unbounded, {border}, still);
   EXPECT_EQ(unbounded.skeleton.nodes.size(), 4u);
+
+  // A node beside the joint reads the joint's bend: within 1.5 radii it goes however much it bends, further
+  // off it stays.
+  for (const double x : {63.0, 70.0}) {
+    CorrectedSkeleton beside{strip(x).skeleton, {-1, 0, -1, -1}};
+    drop_still_connections(beside, {border}, bending);
+    EXPECT_EQ(beside.skeleton.nodes.size(), x < 65 ? 3u : 4u) << x;
+  }
 }
 
 // A bend the parts left whole gets a connection node at it; a stiff strip none, a bend with a node none more.

@@ -181,10 +181,11 @@ TEST(MotionJoints, TheProjectsMotionsFindTheirBendingJoints) {
   // gallops' hips; 84 before bends along a bone got a node, 77 before the hinged parts; 80/94 while the
   // bend was read without unwrapping: the walks' fetlocks, 9 degrees, counted as 358).
   EXPECT_GE(found, 0.9 * bending);
-  // The issue asks for none. Measured: one, the cat gallop's tail (two nodes, 5 and 10 % from its root;
-  // three before the hip's reads were pooled); three limbs before still connection nodes were dropped
-  // (the tails of the panther walk, the cat walk and the cat gallop).
-  EXPECT_LE(crowded_limbs, 1);
+  // The issue asks for none. Measured: none since a loose node within 1.5 radii of a joint reads that
+  // joint's bend (one before, the cat gallop's tail: a kink 10 % from its root beside its root's joint,
+  // 5 %); three limbs before still connection nodes were dropped (the tails of the panther walk, the cat
+  // walk and the cat gallop).
+  EXPECT_EQ(crowded_limbs, 0);
 }
 
 // The same measure on the generator's other animals, which no default was chosen on: how far the joints

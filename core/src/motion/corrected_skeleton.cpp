@@ -7,6 +7,11 @@
 namespace retarget2d {
 namespace {
 
+// How far (in its radii) a loose node reads the bend of a joint beside it: the cat gallop's tail kept a
+// kink 1.25 to 1.5 radii from its root's joint (reading 6.4 degrees); 2 radii dropped the goat walk's far knee
+// (5.2 degrees, a real joint the parts left whole) beside its fetlock's joint.
+constexpr double kJointSpan = 1.5;
+
 // Whether segment p0-p1 crosses segment q0-q1.
 bool crosses(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::Vector2d& q0,
              const Eigen::Vector2d& q1) {
@@ -201,7 +206,7 @@ void drop_still_connections(CorrectedSkeleton& out, const std::vector<PartBorder
     }
     // Walk both ways through other loose connection nodes to the stretch's ends. A loose node within
     // `span` radii that bends more reads the same bend (their sides overlap), and so does a joint within
-    // one radius.
+    // kJointSpan radii.
     const std::vector<int> two = bones_at(s, s.nodes[n].id);
     std::vector<Eigen::MatrixX2d> paths;
     std::vector<size_t> ends;
@@ -222,7 +227,7 @@ void drop_still_connections(CorrectedSkeleton& out, const std::vector<PartBorder
         arc += bone_length(run);
         at = index_of(s, run.to);
       }
-      second = second || (out.joint[at] != CorrectedSkeleton::none && arc <= s.nodes[n].radius);
+      second = second || (out.joint[at] != CorrectedSkeleton::none && arc <= kJointSpan * s.nodes[n].radius);
       paths.push_back(path);
       ends.push_back(at);
     }

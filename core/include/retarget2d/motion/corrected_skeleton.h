@@ -35,7 +35,7 @@ CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector
 // Removes each connection node no joint took that lies on a stretch of bone running inside one part
 // (crossing no border) from a joint to a joint or a tip, where the motion says the shape is straight: it
 // bends less than `still` degrees, or it reads a bend that a node beside it reads more strongly (another
-// such node within `span` radii that bends more, or a joint within one radius). The motion turned that
+// such node within `span` radii that bends more, or a joint within 1.5 radii). The motion turned that
 // part against its neighbours and it stayed straight there, so the node stood on a kink of the outline (a
 // long tail's, a stiff limb's "knee"), not a joint. A stretch that ends at a node no joint took keeps its
 // nodes: the motion may just not have moved it (a gallop's neck).

@@ -107,7 +107,8 @@ struct RetargetFrame {
 // give it: its position relative to its nearest bone, carried onto the reference through the matched
 // skeleton, lands in a reference part, and that part's bone is the chord whose turns agree with the part's
 // own rigid motion. The root (the middle of the target's trunk) moves as a rigid fit of the reference's
-// torso (its vertices along the trunk line); the skeleton is chained from it bone by bone, and a vertex at
+// torso places it (its vertices along the trunk line) and turns as the reference trunk's chord does; the
+// skeleton is chained from it bone by bone, and a vertex at
 // each junction and connection node is held, softly, where the chain puts the node. At a target junction matched by
 // several reference nodes (a shoulder the motion finds per leg beside the junction both legs leave), a chord starts at
 // the one on its own path, so it never runs up one leg and down the other.

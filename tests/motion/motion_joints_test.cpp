@@ -177,9 +177,10 @@ TEST(MotionJoints, TheProjectsMotionsFindTheirBendingJoints) {
   }
   std::cout << "bending joints found " << found << "/" << bending << ", limbs with more than one spurious node "
             << crowded_limbs << "\n";
-  // Measured: 88/90 (86 before a joint read twice across a seam was taken once, at the reads' mean: the
-  // gallops' hips; 84 before bends along a bone got a node, 77 before the hinged parts; 80/94 while the
-  // bend was read without unwrapping: the walks' fetlocks, 9 degrees, counted as 358).
+  // Measured: 89/90 (88 before the generator kept the panther gallop's blend local: its near shoulder; 86
+  // before a joint read twice across a seam was taken once, at the reads' mean: the gallops' hips; 84
+  // before bends along a bone got a node, 77 before the hinged parts; 80/94 while the bend was read
+  // without unwrapping: the walks' fetlocks, 9 degrees, counted as 358).
   EXPECT_GE(found, 0.9 * bending);
   // The issue asks for none. Measured: none since a loose node within 1.5 radii of a joint reads that
   // joint's bend (one before, the cat gallop's tail: a kink 10 % from its root beside its root's joint,
@@ -204,11 +205,11 @@ TEST(MotionJoints, TheGeneratorsOtherAnimalsFindTheirBendingJoints) {
     }
   std::cout << "other animals: bending joints found " << found << "/" << bending
             << ", limbs with more than one spurious node " << crowded_limbs << "\n";
-  // Measured: 78/86 (77 before the hip's reads were pooled: the wolf gallop's); the misses are the near
-  // shoulders of the lion (both gaits) and the wolf gallop, the wolf's bushy tail, joints of a far leg whose skeleton
-  // merges with the near one (the goat walk's far hock, the deer walk's far knee) and the goat walk's near
-  // elbow. Motions with a crowded limb: 2 (the lion gallop's tail; the wolf gallop's tail and near
-  // shoulder); spurious nodes at most 8 (the wolf gallop).
+  // Measured: 79/86 (78 before the generator kept the wolf gallop's blend local: its near shoulder; 77
+  // before the hip's reads were pooled: its hip); the misses are the lion's near shoulders (both gaits),
+  // the wolf's bushy tail, joints of a far leg whose skeleton merges with the near one (the goat walk's far
+  // hock, the deer walk's far knee) and the goat walk's near elbow. Motions with a crowded limb: 2 (the
+  // lion's and the wolf's gallops, their tails); spurious nodes at most 6 (the wolf gallop).
   EXPECT_GE(found, 0.85 * bending);
   EXPECT_LE(crowded_limbs, 3);
 }

@@ -39,7 +39,7 @@ Retargeter retargeter(const Pair& p, const RetargetOptions& options = {}) {
 
 // The method's own check: the reference's motion onto its own drawing (meshed anew from the picture)
 // follows the reference frames within 1 % of the height (the goal). Measured (transfer_table):
-// 0.55 to 0.90 % on the eight motions (the horse's and the panther's gallops 1.05 and 1.08 % before the
+// 0.55 to 0.93 % on the eight motions (the horse's and the panther's gallops 1.05 and 1.08 % before the
 // flank cuts and the limb nodes paired between their neighbours' pairs). Carrying the reference's own
 // gradients is what brought the walks and the cat under it first.
 TEST(Retargeter, SelfTransferFollowsTheReferenceFrames) {

@@ -22,8 +22,9 @@ namespace {
 
 // Blending distances tried, as factors of the first, until no triangle inverts in any frame.
 constexpr int kWidenings = 12;
-// Rounds of local smoothing where triangles fold, before the blend widens everywhere.
-constexpr int kLocalRounds = 30;
+// Rounds of local smoothing where triangles fold, before the blend widens everywhere; every kGrowEvery
+// rounds the smoothed patch grows by a ring.
+constexpr int kLocalRounds = 30, kGrowEvery = 10;
 constexpr double kWiden = 1.3;
 
 Eigen::MatrixX2d to_body(const DrawnCharacter& c, const Eigen::MatrixX2d& P) {
@@ -87,17 +88,24 @@ Motion make_motion(const std::string& animal, const std::string& gait, const Mot
     return folded;
   };
   // Weights blend over sigma; where a triangle still folds (the crotch of two legs, the inside of a
-  // sharply bent joint) they are smoothed further there only, so the limbs elsewhere stay firm.
+  // sharply bent joint) they are smoothed further there only, over a patch that keeps what it took and
+  // grows while the fold stays, so the limbs elsewhere stay firm: one sliver at the end of a leg's cut
+  // widened the whole panther's gallop (and the wolf's) to 0.44 of the trunk's radius (0.26 now), its
+  // shoulder blades bending from end to end.
   double sigma = (stretch ? 0.1 : 0.2) * trunk_r;
   for (int attempt = 0;; ++attempt, sigma *= kWiden) {
     Eigen::MatrixXd W = diffused_weights(B, F, owners, S, sigma);
     std::vector<char> folded = skin(W);
+    std::vector<char> patch(V.rows(), 0);
     for (int round = 0; round < kLocalRounds && std::count(folded.begin(), folded.end(), 1) > 0; ++round) {
       const Eigen::MatrixXd W0 = W;
+      const bool grow = round > 0 && round % kGrowEvery == 0;
+      std::vector<char> next = patch;
+      for (Eigen::Index v = 0; v < V.rows(); ++v)
+        for (const int u : ring[v]) next[v] = next[v] || folded[u] || (grow && patch[u]);
+      patch.swap(next);
       for (Eigen::Index v = 0; v < V.rows(); ++v) {
-        bool near = false;
-        for (const int u : ring[v]) near = near || folded[u];
-        if (!near) continue;
+        if (!patch[v]) continue;
         W.row(v).setZero();
         for (const int u : ring[v]) W.row(v) += W0.row(u) / static_cast<double>(ring[v].size());
       }

@@ -8,8 +8,8 @@ namespace retarget2d {
 namespace {
 
 // How far (in its radii) a loose node reads the bend of a joint beside it: the cat gallop's tail kept a
-// kink 1.25 to 1.5 radii from its root's joint (reading 6.4 degrees); 2 radii dropped the goat walk's far knee
-// (5.2 degrees, a real joint the parts left whole) beside its fetlock's joint.
+// kink 1.25 to 1.5 radii from its root's joint (reading 6.4 degrees); 2 radii dropped the goat walk's far
+// knee (5.2 degrees, a real joint the parts left whole) beside its fetlock's joint.
 constexpr double kJointSpan = 1.5;
 
 // Whether segment p0-p1 crosses segment q0-q1.
@@ -83,8 +83,7 @@ CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector
     taken[j] = true;
   };
   // Parts a seam joins (a border that is no joint: one surface sliding along another) are one side of a
-  // joint: a joint between one part and both halves of a seamed region is the same joint read twice (the
-  // panther's hip, where the rump meets the trunk and the piece of back the near thigh's seam cuts off it).
+  // joint, so a joint between one part and both halves of a seamed region is the same joint read twice.
   std::vector<int> side(static_cast<size_t>(areas.size()));
   std::iota(side.begin(), side.end(), 0);
   const auto root = [&](int p) {

@@ -26,7 +26,7 @@ struct CorrectedSkeleton {
 // joint is read twice, too, where a seam (a border that is no joint) splits the region on one side of it:
 // the rump against the trunk and against the strip of back the near thigh's seam cuts off it. A node takes
 // such reads within half its reach together, at their mean weighted by turn (the hips of the panther's
-// and the cat's gallops: 4.4 and 4.6 % of the height from their nearest read, 2.4 and 2.0 % from the mean).
+// and the cat's gallops: 4.4 and 4.6 % of the height from their nearest read, 2.9 and 2.0 % from the mean).
 //   borders  from part_borders; only those marked joint are used
 //   areas    #parts area of each part in the base pose
 CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector<PartBorder>& borders,

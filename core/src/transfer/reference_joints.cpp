@@ -96,10 +96,9 @@ Skeleton with_reference_joints(const Skeleton& target, const Skeleton& reference
       if (near || r <= 0) break;
       const int added = split_bone(out, static_cast<size_t>(link->bone), at, point, r);
       // A leg's first node below where a slit stem parts is now the new one.
-      const int from = bone.from, to = bone.to;
-      for (LegStem& stem : stems) {
-        const bool at_part = from == stem.part || to == stem.part;
-        const int below = from == stem.part ? to : from;
+      for (LegStem& stem : stems) { // `bone` is the split bone as it was
+        const bool at_part = bone.from == stem.part || bone.to == stem.part;
+        const int below = bone.from == stem.part ? bone.to : bone.from;
         if (at_part && stem.leg_a == below) stem.leg_a = added;
         if (at_part && stem.leg_b == below) stem.leg_b = added;
       }

@@ -156,3 +156,38 @@ TEST(CorrectedSkeleton, AJointReadTwiceAcrossASeamIsOneJoint) {
   unseamed[2].joint = unseamed[5].joint = true, unseamed[2].turn = unseamed[5].turn = 1; // no seams: no pool
   EXPECT_NEAR(corrected_skeleton(s, unseamed, areas).skeleton.nodes[0].x, 4, 1e-9);
 }
+
+// A bone that slips from one of a joint's parts into a part moving with the other, across a border shorter
+// than the joint's limb is thick, crosses that joint: it takes it within its full radius, not half of it.
+TEST(CorrectedSkeleton, ABoneSlippingIntoAPartMovingWithAJointsOtherSideCrossesIt) {
+  Skeleton s; // tip to tip along y = 0, radius 20
+  s.nodes = {{0, 0, 0, 'E', 5}, {1, 100, 0, 'E', 5}};
+  Skeleton::Bone bone{0, 0, 1, Eigen::MatrixX2d(101, 2), Eigen::VectorXd::Constant(101, 20)};
+  for (int k = 0; k <= 100; ++k) bone.path.row(k) << k, 0;
+  s.bones = {bone};
+  const auto border = [](int a, int b, double length, double turn, bool joint, Eigen::RowVector4d segment) {
+    PartBorder p;
+    p.a = a, p.b = b, p.length = length, p.thickness = 40, p.turn = turn, p.joint = joint;
+    p.point = (segment.head<2>() + segment.tail<2>()).transpose() / 2;
+    p.segments = segment;
+    return p;
+  };
+  std::vector<PartBorder> borders = {
+      border(1, 2, 40, 20, true, {30, 15, 70, 15}), // the joint (the stifle), 15 beside the bone
+      border(1, 3, 6, 25, false, {48, -3, 48, 3}),  // what the bone crosses: a short border into part 3
+      border(2, 3, 50, 5, false, {70, 15, 70, 60}), // parts 2 and 3 move together
+  };
+  const Eigen::VectorXd areas = Eigen::VectorXd::Constant(4, 1e6);
+  const CorrectedSkeleton c = corrected_skeleton(s, borders, areas);
+  ASSERT_EQ(c.skeleton.nodes.size(), 3u);
+  EXPECT_EQ(c.joint[2], 0);
+  EXPECT_NEAR(c.skeleton.nodes[2].x, 50, 1e-9);
+  EXPECT_NEAR(c.skeleton.nodes[2].y, 15, 1e-9);
+
+  std::vector<PartBorder> turning = borders; // parts 2 and 3 turn against each other as much as a joint
+  turning[2].turn = 20;
+  EXPECT_EQ(corrected_skeleton(s, turning, areas).skeleton.nodes.size(), 2u);
+  std::vector<PartBorder> seam = borders; // a border as long as the limb is thick is a seam, not a slip
+  seam[1].length = 40;
+  EXPECT_EQ(corrected_skeleton(s, seam, areas).skeleton.nodes.size(), 2u);
+}

@@ -177,11 +177,13 @@ TEST(MotionJoints, TheProjectsMotionsFindTheirBendingJoints) {
   }
   std::cout << "bending joints found " << found << "/" << bending << ", limbs with more than one spurious node "
             << crowded_limbs << "\n";
-  // Measured: 89/90 (88 before the generator kept the panther gallop's blend local: its near shoulder; 86
-  // before a joint read twice across a seam was taken once, at the reads' mean: the gallops' hips; 84
-  // before bends along a bone got a node, 77 before the hinged parts; 80/94 while the bend was read
-  // without unwrapping: the walks' fetlocks, 9 degrees, counted as 358).
-  EXPECT_GE(found, 0.9 * bending);
+  // The issue asks for all. Measured: 90/90 (89 before a bone slipping from a joint's part into one moving
+  // with its other crossed it: the cat walk's near stifle beside its merged hind legs; 88 before the
+  // generator kept the panther gallop's blend local: its near shoulder; 86 before a joint read twice
+  // across a seam was taken once, at the reads' mean: the gallops' hips; 84 before bends along a bone got
+  // a node, 77 before the hinged parts; 80/94 while the bend was read without unwrapping: the walks'
+  // fetlocks, 9 degrees, counted as 358).
+  EXPECT_EQ(found, bending);
   // The issue asks for none. Measured: none since a loose node within 1.5 radii of a joint reads that
   // joint's bend (one before, the cat gallop's tail: a kink 10 % from its root beside its root's joint,
   // 5 %); three limbs before still connection nodes were dropped (the tails of the panther walk, the cat

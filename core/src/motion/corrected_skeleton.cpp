@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 #include <numeric>
+#include <set>
 
 namespace retarget2d {
 namespace {
@@ -147,6 +148,28 @@ CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector
     }
   }
 
+  // A bone crosses a joint where it crosses the joint's border, or where it slips from one of the joint's
+  // parts into a part that moves with the other (their border turns less than any joint does) across a
+  // border shorter than the joint's limb is thick: the walking cat's merged hind legs run from the near
+  // thigh into the near shank across 15 pixels at the end of the shank's seam, beside the stifle's border.
+  double least = std::numeric_limits<double>::infinity();
+  for (const auto& b : borders)
+    if (b.joint) least = std::min(least, b.turn);
+  std::set<std::pair<int, int>> together;
+  for (const auto& b : borders)
+    if (!b.joint && b.turn < least) together.insert({b.a, b.b});
+  const auto moves_with = [&](int p, int q) { return p == q || together.count({std::min(p, q), std::max(p, q)}); };
+  const auto crossing = [&](const Eigen::MatrixX2d& path, const PartBorder& x) {
+    if (crosses(path, x)) return true;
+    for (const auto& k : borders)
+      if (!k.joint && k.length < x.thickness &&
+          ((k.a == x.a && moves_with(k.b, x.b)) || (k.b == x.a && moves_with(k.a, x.b)) ||
+           (k.a == x.b && moves_with(k.b, x.a)) || (k.b == x.b && moves_with(k.a, x.a))) &&
+          crosses(path, k))
+        return true;
+    return false;
+  };
+
   // Joints no node took, those that turn most first: a connection node where a bone passes close, away
   // from the bone's own ends.
   std::vector<size_t> order(borders.size());
@@ -160,9 +183,9 @@ CorrectedSkeleton corrected_skeleton(const Skeleton& skeleton, const std::vector
     Eigen::Index at = 0;
     for (size_t i = 0; i < s.bones.size(); ++i) {
       const auto& b = s.bones[i];
-      // A bone the border crosses takes a joint within its full reach, one that passes beside the border
-      // only within half of it (a joint turning 10 degrees on the belly is not one of the spine's).
-      const bool crossed = crosses(b.path, borders[j]);
+      // A bone that crosses the joint takes it within its full reach, one that passes beside it only within
+      // half of it (a joint turning 10 degrees on the belly is not one of the spine's).
+      const bool crossed = crossing(b.path, borders[j]);
       for (Eigen::Index k = 1; k + 1 < b.path.rows(); ++k) {
         const double d = (b.path.row(k).transpose() - q).norm();
         const double r = b.radius.size() == b.path.rows() && b.radius(k) > 0 ? b.radius(k) : borders[j].thickness / 2;

@@ -17,8 +17,10 @@ struct CorrectedSkeleton {
 
 // Moves each junction and connection node to the nearest joint within `reach` times its radius (ends stay:
 // they are tips, not pivots; a junction leaves a joint nearer another junction to that one); then, where a
-// bone passes within `reach` times the local radius of a joint no node took (half of that where the
-// joint's border does not cross the bone), adds a connection node there. Every other node is kept: motion
+// bone passes within `reach` times the local radius of a joint no node took (half of that where the bone
+// does not cross the joint: neither its border nor a border shorter than its thickness from one of its parts
+// into a part that moves with the other, as where merged overlapped legs run from a thigh into its shank
+// beside the stifle), adds a connection node there. Every other node is kept: motion
 // finds only the joints that move (a gallop hardly bends the neck), so the extracted skeleton stands
 // wherever it says nothing.
 // Two joints on the borders of one part are one joint when that part is a thin band between them: no

@@ -126,9 +126,13 @@ std::string cli_path() {
 }
 
 RunResult run_cli(const std::string& args) {
+  return run_program("'" + cli_path() + "' " + args);
+}
+
+RunResult run_program(const std::string& command) {
   TempDir tmp;
   const std::string out = tmp.file("out"), err = tmp.file("err");
-  const std::string cmd = "'" + cli_path() + "' " + args + " >'" + out + "' 2>'" + err + "' </dev/null";
+  const std::string cmd = command + " >'" + out + "' 2>'" + err + "' </dev/null";
   const int status = std::system(cmd.c_str());
   auto slurp = [](const std::string& p) {
     std::ifstream f(p);

@@ -56,5 +56,7 @@ struct RunResult {
 };
 // Runs the command line with `args` (shell-quoted by the caller).
 RunResult run_cli(const std::string& args);
+// Runs a shell command, its output captured.
+RunResult run_program(const std::string& command);
 
 } // namespace retarget2d::test

@@ -1,0 +1,103 @@
+// The viewer's state, session and overlay, headless: what the panels' dirty flags make the session do, and
+// what a frame draws.
+#include "scene.h"
+#include "session.h"
+
+#include "retarget2d/error.h"
+
+#include <gtest/gtest.h>
+
+using namespace retarget2d;
+using namespace retarget2d::viewer;
+
+namespace {
+
+const std::string kData = RETARGET2D_SOURCE_DIR "/data/";
+
+// One session for the suite: building it matches and factorises (about a second).
+Session& horse_onto_camel() {
+  static Session s(kData + "motions/horse-gallop", kData + "characters/camel/image.png");
+  return s;
+}
+
+} // namespace
+
+// The frame is solved when it changes or a dirty flag is raised, not otherwise; the flags are cleared.
+TEST(ViewerSession, SolvesOnlyWhatChanged) {
+  Session& s = horse_onto_camel();
+  ViewState state;
+  state.frame = 3;
+  EXPECT_TRUE(s.update(state));
+  EXPECT_EQ(s.shown_frame(), 3);
+  EXPECT_FALSE(s.update(state)); // nothing changed: no solve
+  state.frame = 4;
+  EXPECT_TRUE(s.update(state));
+  EXPECT_EQ(s.shown().V.rows(), s.retargeter().target().n_vertices());
+  const Eigen::MatrixX2d one = s.shown().V;
+
+  state.beta = Beta::Number, state.beta_value = 2, state.beta_dirty = true; // wider across every bone
+  EXPECT_TRUE(s.update(state));
+  EXPECT_FALSE(state.beta_dirty);
+  EXPECT_GT((s.shown().V - one).rowwise().norm().maxCoeff(), 1.0);
+  state.beta = Beta::One, state.beta_dirty = true;
+  EXPECT_TRUE(s.update(state));
+  EXPECT_LT((s.shown().V - one).rowwise().norm().maxCoeff(), 1e-6); // back to the same solve
+
+  state.eta = 0.9f, state.gamma = 0.1f, state.weights_dirty = true;
+  EXPECT_TRUE(s.update(state));
+  EXPECT_FALSE(state.weights_dirty);
+  EXPECT_GE(s.retargeter().match().pairs.size(), 3u);
+  state.eta = state.gamma = 0.5f, state.weights_dirty = true;
+  s.update(state);
+
+  state.frame = 10000; // past the end: the last frame
+  EXPECT_TRUE(s.update(state));
+  EXPECT_EQ(state.frame, s.retargeter().frames() - 1);
+}
+
+// The overlay: both skeletons' bones, a line per matched pair, a mark per node; each part toggles.
+TEST(ViewerSession, OverlayDrawsSkeletonsCorrespondencesAndLabels) {
+  Session& s = horse_onto_camel();
+  ViewState state;
+  s.update(state);
+  const Retargeter& rt = s.retargeter();
+  const Skeleton &ref = rt.joints().corrected.skeleton, &target = rt.transfer_skeleton();
+  const Placement left{{1, 1}, {0, 0}}, right{{0.5f, 0.5f}, {1000, 0}};
+  const SceneOverlay all = scene_overlay(s, state, left, right);
+  const size_t bones = 2 * (ref.bones.size() + target.bones.size());
+  ASSERT_GT(all.lines.size(), bones);
+  EXPECT_LE(all.lines.size() - bones, 2 * rt.match().pairs.size());
+  EXPECT_GE(all.lines.size() - bones, 2 * 3u);
+  EXPECT_EQ(all.nodes.size(), ref.nodes.size() + target.nodes.size());
+  // The target's marks sit where the transfer chained its nodes, placed on the right.
+  const glm::vec2 first = all.nodes[0].at;
+  EXPECT_NEAR(first.x, 0.5 * s.shown().nodes(0, 0) + 1000, 1e-3);
+  EXPECT_NEAR(first.y, 0.5 * s.shown().nodes(0, 1), 1e-3);
+
+  state.matches = false;
+  EXPECT_EQ(scene_overlay(s, state, left, right).lines.size(), bones);
+  state.skeletons = false;
+  EXPECT_TRUE(scene_overlay(s, state, left, right).lines.empty());
+  state.labels = false;
+  EXPECT_TRUE(scene_overlay(s, state, left, right).nodes.empty());
+  state = ViewState{};
+  state.reference = false; // the target alone: its bones and marks, no correspondences
+  const SceneOverlay alone = scene_overlay(s, state, left, right);
+  EXPECT_EQ(alone.lines.size(), 2 * target.bones.size());
+  EXPECT_EQ(alone.nodes.size(), target.nodes.size());
+}
+
+TEST(ViewerSession, BadInputNamesTheFile) {
+  try {
+    Session s("/nonexistent/sequence", kData + "characters/camel/image.png");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/sequence"), std::string::npos) << e.what();
+  }
+  try {
+    Session s(kData + "motions/horse-gallop", "/nonexistent/camel.png");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/camel.png"), std::string::npos) << e.what();
+  }
+}

@@ -1,0 +1,176 @@
+// retarget2d-viewer: the reference's motion retargeted onto the target live, frame by frame, as the timeline
+// plays or is scrubbed. The window, the frame loop and the screenshot; the UI is panels.cpp, the work
+// session.cpp, the drawing renderer.cpp and scene.cpp.
+#include "panels.h"
+#include "renderer.h"
+#include "scene.h"
+#include "session.h"
+
+#include "retarget2d/error.h"
+#include "retarget2d/io/image_io.h"
+#include "retarget2d/mesh/mesh.h"
+
+#include <CLI/CLI.hpp>
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+#include <opencv2/core.hpp>
+
+#include <algorithm>
+#include <iostream>
+
+namespace {
+
+using namespace retarget2d;
+using namespace retarget2d::viewer;
+
+constexpr float kPanel = 350; // screen pixels kept free for the panel on the left
+
+// A character's box (its pixels) fitted into a screen box, centred, with a margin.
+Placement fit(const Eigen::Vector4d& box, float x0, float y0, float w, float h) {
+  const double bw = std::max(box(2) - box(0), 1.0), bh = std::max(box(3) - box(1), 1.0);
+  const auto s = static_cast<float>(0.9 * std::min(w / bw, h / bh));
+  const glm::vec2 centre((box(0) + box(2)) / 2, (box(1) + box(3)) / 2);
+  return {{s, s}, glm::vec2(x0 + w / 2, y0 + h / 2) - centre * s};
+}
+
+// x0 y0 x1 y1 of the given positions, grown by `grow` of its size on every side.
+Eigen::Vector4d box(const std::vector<Eigen::MatrixX2d>& sets, double grow) {
+  Eigen::Vector2d lo = sets[0].colwise().minCoeff(), hi = sets[0].colwise().maxCoeff();
+  for (const auto& V : sets) lo = lo.cwiseMin(V.colwise().minCoeff().transpose()), hi = hi.cwiseMax(V.colwise().maxCoeff().transpose());
+  const Eigen::Vector2d g = grow * (hi - lo);
+  return {lo.x() - g.x(), lo.y() - g.y(), hi.x() + g.x(), hi.y() + g.y()};
+}
+
+ImU32 label_colour(char label) {
+  return label == 'A' ? IM_COL32(220, 30, 40, 255) : label == 'C' ? IM_COL32(240, 160, 0, 255) : IM_COL32(30, 90, 220, 255);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"retarget2d-viewer: a reference motion retargeted onto a target drawing, live"};
+  std::string reference, target, screenshot;
+  int triangles = 2000, frame = 0, width = 1280, height = 720;
+  app.add_option("--reference", reference, "reference SEQUENCE folder (OBJ frames)")->required();
+  app.add_option("--target", target, "target character image")->required();
+  app.add_option("--triangles", triangles, "target mesh size")->default_val(triangles)->check(CLI::Range(50, 200000));
+  app.add_option("--frame", frame, "frame to start on (0-based)")->default_val(frame)->check(CLI::NonNegativeNumber);
+  app.add_option("--screenshot", screenshot, "render that frame to this PNG and exit");
+  app.add_option("--width", width, "window width")->default_val(width)->check(CLI::Range(320, 8192));
+  app.add_option("--height", height, "window height")->default_val(height)->check(CLI::Range(240, 8192));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  try {
+    // Everything the input can get wrong is found before a window opens.
+    Session session(reference, target, triangles);
+    ViewState state;
+    state.frame = frame;
+    if (frame >= session.retargeter().frames())
+      throw InputError(reference + ": has " + std::to_string(session.retargeter().frames()) + " frames, not " +
+                       std::to_string(frame + 1));
+    state.playing = screenshot.empty();
+
+    if (!glfwInit()) {
+      std::cerr << "retarget2d-viewer: no display to open a window on (retarget2d run does the same job headless)\n";
+      return 1;
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    if (!screenshot.empty()) glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+    GLFWwindow* window = glfwCreateWindow(width, height, "retarget2d", nullptr, nullptr);
+    if (!window) {
+      std::cerr << "retarget2d-viewer: cannot open an OpenGL 3.3 window\n";
+      glfwTerminate();
+      return 1;
+    }
+    glfwMakeContextCurrent(window);
+    glfwSwapInterval(1);
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr; // no imgui.ini left in the user's folder
+    ImGui::StyleColorsLight();
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+    { // the GL objects go before the context
+      Renderer renderer(RETARGET2D_SHADER_DIR);
+      const Retargeter& rt = session.retargeter();
+      Eigen::MatrixX2d RV, TV;
+      Eigen::MatrixX3i RF, TF;
+      mesh_to_matrices(rt.reference().base, RV, RF);
+      mesh_to_matrices(rt.target(), TV, TF);
+      const int ref_mesh = renderer.add_mesh(RV, RF, {}, session.reference_texture());
+      const int target_mesh = renderer.add_mesh(TV, TF, rt.face_order(), session.target_texture());
+      const Eigen::Vector4d ref_box = box(rt.reference().frames, 0.05), target_box = box({TV}, 0.25);
+
+      double last = glfwGetTime();
+      int shots = 0;
+      while (!glfwWindowShouldClose(window)) {
+        glfwPollEvents();
+        const double now = glfwGetTime();
+        if (state.playing && now - last >= 1.0 / state.fps) {
+          state.frame = (state.frame + 1) % rt.frames();
+          last = now;
+        }
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        const RetargetFrame& shown = session.shown();
+        draw_panels(state, {rt.frames(), shown.solve_ms, shown.flipped, static_cast<int>(rt.match().pairs.size()),
+                            rt.match().confidence});
+        // The work, once, after the UI.
+        if (session.update(state)) {
+          renderer.set_positions(ref_mesh, rt.reference().frames[static_cast<size_t>(state.frame)]);
+          renderer.set_positions(target_mesh, session.shown().V);
+        }
+        int w = 0, h = 0;
+        glfwGetFramebufferSize(window, &w, &h);
+        const float half = (static_cast<float>(w) - kPanel) / (state.reference ? 2.0f : 1.0f);
+        const Placement ref_at = fit(ref_box, kPanel, 0, half, static_cast<float>(h));
+        const Placement target_at = fit(target_box, kPanel + (state.reference ? half : 0), 0, half, static_cast<float>(h));
+        renderer.place(ref_mesh, state.reference ? ref_at.scale : glm::vec2(0), ref_at.offset);
+        renderer.place(target_mesh, target_at.scale, target_at.offset);
+        const SceneOverlay overlay = scene_overlay(session, state, ref_at, target_at);
+        renderer.set_lines(overlay.lines);
+        ImDrawList* marks = ImGui::GetBackgroundDrawList();
+        for (const auto& n : overlay.nodes) {
+          marks->AddCircleFilled(ImVec2(n.at.x, n.at.y), 4.5f, label_colour(n.label));
+          const char text[2] = {n.label, 0};
+          marks->AddText(ImVec2(n.at.x + 5, n.at.y - 16), label_colour(n.label), text);
+        }
+        ImGui::Render();
+        renderer.draw(w, h, state.wireframe);
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        // The panel sizes itself on its first frame: the picture is taken on the second.
+        if (!screenshot.empty() && ++shots == 2) {
+          cv::Mat pixels(h, w, CV_8UC4);
+          glPixelStorei(GL_PACK_ALIGNMENT, 1);
+          glReadPixels(0, 0, w, h, GL_BGRA, GL_UNSIGNED_BYTE, pixels.data);
+          cv::flip(pixels, pixels, 0); // OpenGL's rows run bottom up
+          write_image(pixels, screenshot);
+          std::cerr << "wrote " << screenshot << " (frame " << state.frame << ")\n";
+          break;
+        }
+        glfwSwapBuffers(window);
+      }
+    }
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    return 0;
+  } catch (const InputError& e) {
+    std::cerr << "retarget2d-viewer: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "retarget2d-viewer: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

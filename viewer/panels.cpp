@@ -1,0 +1,70 @@
+#include "panels.h"
+
+#include <imgui.h>
+
+namespace retarget2d::viewer {
+namespace {
+
+// Space plays or pauses, the arrow keys step a frame (pausing), whichever panel has the focus.
+void keys(ViewState& s, const PanelInfo& info) {
+  if (ImGui::GetIO().WantTextInput) return;
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false)) s.playing = !s.playing;
+  const int step = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))  ? 1
+                   : ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow)) ? -1
+                                                                                  : 0;
+  if (step != 0) s.frame = (s.frame + step + info.frames) % info.frames, s.playing = false;
+}
+
+void timeline(ViewState& s, const PanelInfo& info) {
+  if (ImGui::Button(s.playing ? "Pause" : "Play")) s.playing = !s.playing;
+  ImGui::SameLine();
+  // Scrubbing stops the playback where the slider is left.
+  if (ImGui::SliderInt("frame", &s.frame, 0, info.frames - 1)) s.playing = false;
+  ImGui::SliderFloat("fps", &s.fps, 1, 60, "%.0f");
+}
+
+void matching(ViewState& s) {
+  // A re-match costs tens of milliseconds: applied when the slider is let go, not at every step of a drag.
+  ImGui::SliderFloat("eta (bone angles)", &s.eta, 0, 1, "%.2f");
+  s.weights_dirty |= ImGui::IsItemDeactivatedAfterEdit();
+  ImGui::SliderFloat("gamma (bone lengths)", &s.gamma, 0, 1, "%.2f");
+  s.weights_dirty |= ImGui::IsItemDeactivatedAfterEdit();
+}
+
+void transfer(ViewState& s) {
+  const char* kinds[] = {"one", "alpha", "number"};
+  s.beta_dirty |= ImGui::Combo("beta", &s.beta, kinds, 3);
+  if (s.beta == 2) s.beta_dirty |= ImGui::SliderFloat("beta value", &s.beta_value, 0.25f, 4, "%.2f");
+  s.transfer_dirty |= ImGui::Checkbox("foot placement", &s.feet);
+}
+
+void display(ViewState& s) {
+  ImGui::Checkbox("reference", &s.reference);
+  ImGui::SameLine();
+  ImGui::Checkbox("wireframe", &s.wireframe);
+  ImGui::Checkbox("skeletons", &s.skeletons);
+  ImGui::SameLine();
+  ImGui::Checkbox("A/C/E labels", &s.labels);
+  ImGui::Checkbox("correspondences", &s.matches);
+}
+
+} // namespace
+
+void draw_panels(ViewState& state, const PanelInfo& info) {
+  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
+  keys(state, info);
+  ImGui::Begin("retarget2d");
+  ImGui::PushItemWidth(-150); // room for the labels
+  if (ImGui::CollapsingHeader("Timeline", ImGuiTreeNodeFlags_DefaultOpen)) timeline(state, info);
+  if (ImGui::CollapsingHeader("Matching", ImGuiTreeNodeFlags_DefaultOpen)) matching(state);
+  if (ImGui::CollapsingHeader("Transfer", ImGuiTreeNodeFlags_DefaultOpen)) transfer(state);
+  if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) display(state);
+  ImGui::Separator();
+  ImGui::Text("%d node pairs, confidence %.2f", info.pairs, info.confidence);
+  ImGui::Text("frame solved in %.1f ms, %d turned triangles", info.solve_ms, info.flipped);
+  ImGui::PopItemWidth();
+  ImGui::End();
+}
+
+} // namespace retarget2d::viewer

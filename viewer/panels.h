@@ -1,0 +1,19 @@
+#pragma once
+// The viewer's UI, all of it: panels that edit ViewState and raise its dirty flags, nothing else (the work
+// happens in Session::update, after the UI).
+#include "session.h"
+
+namespace retarget2d::viewer {
+
+// What the panels show but do not edit.
+struct PanelInfo {
+  int frames = 1;
+  double solve_ms = 0;
+  int flipped = 0, pairs = 0;
+  double confidence = 0;
+};
+
+// One window, a section per concern: timeline, matching, transfer, display, the last solve.
+void draw_panels(ViewState& state, const PanelInfo& info);
+
+} // namespace retarget2d::viewer

@@ -1,0 +1,193 @@
+#include "renderer.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace retarget2d::viewer {
+namespace {
+
+// Throws with the compiler's or the linker's log when `status` of shader or program `id` is not set.
+void check(GLuint id, GLenum status, void (*get)(GLuint, GLenum, GLint*),
+           void (*log)(GLuint, GLsizei, GLsizei*, GLchar*), const std::string& what) {
+  GLint ok = 0;
+  get(id, status, &ok);
+  if (ok) return;
+  char text[2048];
+  log(id, sizeof text, nullptr, text);
+  throw std::runtime_error(what + ": " + text);
+}
+
+GLuint compile(GLenum kind, const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot read the shader");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string source = text.str();
+  const char* s = source.c_str();
+  const GLuint shader = glCreateShader(kind);
+  glShaderSource(shader, 1, &s, nullptr);
+  glCompileShader(shader);
+  check(shader, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, path);
+  return shader;
+}
+
+GLuint program(const std::string& dir, const std::string& name) {
+  const GLuint vs = compile(GL_VERTEX_SHADER, dir + "/" + name + ".vert");
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, dir + "/" + name + ".frag");
+  const GLuint p = glCreateProgram();
+  glAttachShader(p, vs);
+  glAttachShader(p, fs);
+  glLinkProgram(p);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  check(p, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, dir + "/" + name);
+  return p;
+}
+
+std::vector<float> floats(const Eigen::MatrixX2d& V) {
+  std::vector<float> out(static_cast<size_t>(2 * V.rows()));
+  for (Eigen::Index i = 0; i < V.rows(); ++i)
+    out[static_cast<size_t>(2 * i)] = static_cast<float>(V(i, 0)),
+                             out[static_cast<size_t>(2 * i + 1)] = static_cast<float>(V(i, 1));
+  return out;
+}
+
+} // namespace
+
+Renderer::Renderer(const std::string& shader_dir)
+    : mesh_program_(program(shader_dir, "mesh")), line_program_(program(shader_dir, "lines")) {
+  glGenVertexArrays(1, &line_vao_);
+  glGenBuffers(1, &line_buffer_);
+  glBindVertexArray(line_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, line_buffer_);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(LineVertex), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(LineVertex),
+                        reinterpret_cast<const void*>(offsetof(LineVertex, colour)));
+  glBindVertexArray(0);
+}
+
+Renderer::~Renderer() {
+  for (const auto& m : meshes_) {
+    glDeleteVertexArrays(1, &m.vao);
+    const GLuint buffers[] = {m.positions, m.rest, m.indices};
+    glDeleteBuffers(3, buffers);
+    glDeleteTextures(1, &m.texture);
+  }
+  glDeleteVertexArrays(1, &line_vao_);
+  glDeleteBuffers(1, &line_buffer_);
+  glDeleteProgram(mesh_program_);
+  glDeleteProgram(line_program_);
+}
+
+int Renderer::add_mesh(const Eigen::MatrixX2d& rest, const Eigen::MatrixX3i& F, const std::vector<int>& order,
+                       const cv::Mat& picture) {
+  MeshBuffers m;
+  m.vertices = static_cast<GLsizei>(rest.rows());
+  std::vector<GLuint> indices;
+  indices.reserve(static_cast<size_t>(3 * F.rows()));
+  for (Eigen::Index k = 0; k < F.rows(); ++k) {
+    const Eigen::Index f = order.empty() ? k : order[static_cast<size_t>(k)];
+    for (int c = 0; c < 3; ++c) indices.push_back(static_cast<GLuint>(F(f, c)));
+  }
+  m.count = static_cast<GLsizei>(indices.size());
+  m.size = {static_cast<float>(picture.cols), static_cast<float>(picture.rows)};
+
+  glGenVertexArrays(1, &m.vao);
+  glBindVertexArray(m.vao);
+  const std::vector<float> r = floats(rest);
+  glGenBuffers(1, &m.positions); // rewritten every frame
+  glBindBuffer(GL_ARRAY_BUFFER, m.positions);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(r.size() * sizeof(float)), r.data(), GL_DYNAMIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glGenBuffers(1, &m.rest);
+  glBindBuffer(GL_ARRAY_BUFFER, m.rest);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(r.size() * sizeof(float)), r.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glGenBuffers(1, &m.indices);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.indices);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(GLuint)), indices.data(),
+               GL_STATIC_DRAW);
+  glBindVertexArray(0);
+
+  glGenTextures(1, &m.texture);
+  glBindTexture(GL_TEXTURE_2D, m.texture);
+  const cv::Mat bgra = picture.isContinuous() ? picture : picture.clone();
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, bgra.cols, bgra.rows, 0, GL_BGRA, GL_UNSIGNED_BYTE, bgra.data);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  meshes_.push_back(m);
+  return static_cast<int>(meshes_.size()) - 1;
+}
+
+void Renderer::set_positions(int mesh, const Eigen::MatrixX2d& V) {
+  const MeshBuffers& m = meshes_.at(static_cast<size_t>(mesh));
+  if (V.rows() != m.vertices) throw std::runtime_error("set_positions: the vertex count changed");
+  const std::vector<float> p = floats(V);
+  glBindBuffer(GL_ARRAY_BUFFER, m.positions);
+  glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(p.size() * sizeof(float)), p.data());
+}
+
+void Renderer::place(int mesh, glm::vec2 scale, glm::vec2 offset) {
+  MeshBuffers& m = meshes_.at(static_cast<size_t>(mesh));
+  m.scale = scale, m.offset = offset;
+}
+
+void Renderer::set_lines(const std::vector<LineVertex>& lines) {
+  glBindBuffer(GL_ARRAY_BUFFER, line_buffer_);
+  const auto n = static_cast<GLsizei>(lines.size());
+  if (n > line_capacity_) { // grows only: the buffer is reused from frame to frame
+    line_capacity_ = std::max(n, 2 * line_capacity_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(line_capacity_ * sizeof(LineVertex)), nullptr,
+                 GL_DYNAMIC_DRAW);
+  }
+  if (n > 0) glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(n * sizeof(LineVertex)), lines.data());
+  line_count_ = n;
+}
+
+void Renderer::draw(int width, int height, bool wireframe) const {
+  glViewport(0, 0, width, height);
+  glClearColor(1, 1, 1, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  const glm::mat4 screen = glm::ortho(0.0f, static_cast<float>(width), static_cast<float>(height), 0.0f);
+  glUseProgram(mesh_program_);
+  glUniformMatrix4fv(glGetUniformLocation(mesh_program_, "u_screen"), 1, GL_FALSE, glm::value_ptr(screen));
+  glUniform1i(glGetUniformLocation(mesh_program_, "u_picture"), 0);
+  glUniform4f(glGetUniformLocation(mesh_program_, "u_colour"), 0.2f, 0.2f, 0.2f, 0.35f);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  for (const auto& m : meshes_) {
+    glUniform2f(glGetUniformLocation(mesh_program_, "u_scale"), m.scale.x, m.scale.y);
+    glUniform2f(glGetUniformLocation(mesh_program_, "u_offset"), m.offset.x, m.offset.y);
+    glUniform2f(glGetUniformLocation(mesh_program_, "u_size"), m.size.x, m.size.y);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, m.texture);
+    glBindVertexArray(m.vao);
+    glUniform1i(glGetUniformLocation(mesh_program_, "u_wire"), 0);
+    glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
+    if (wireframe) {
+      glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+      glUniform1i(glGetUniformLocation(mesh_program_, "u_wire"), 1);
+      glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
+      glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    }
+  }
+  glUseProgram(line_program_);
+  glUniformMatrix4fv(glGetUniformLocation(line_program_, "u_screen"), 1, GL_FALSE, glm::value_ptr(screen));
+  glBindVertexArray(line_vao_);
+  glLineWidth(2.0f);
+  glDrawArrays(GL_LINES, 0, line_count_);
+  glBindVertexArray(0);
+}
+
+} // namespace retarget2d::viewer

@@ -1,0 +1,39 @@
+#pragma once
+// What the viewer draws over the two characters in a frame, in screen pixels: both skeletons' bones, the
+// correspondence lines between matched nodes, and the nodes with their A/C/E labels. Display only: the
+// positions come from the session (the reference's tracked nodes, the transfer's chained nodes).
+#include "session.h"
+
+#include <glm/glm.hpp>
+
+#include <vector>
+
+namespace retarget2d::viewer {
+
+struct LineVertex {
+  glm::vec2 position; // screen pixels
+  glm::vec4 colour;   // RGBA, 0 to 1
+};
+
+// Where a character goes on the screen: its pixel p at p * scale + offset.
+struct Placement {
+  glm::vec2 scale{1, 1}, offset{0, 0};
+  glm::vec2 at(double x, double y) const { return glm::vec2(x, y) * scale + offset; }
+};
+
+struct NodeMark {
+  glm::vec2 at; // screen pixels
+  char label;   // 'A', 'C' or 'E'
+};
+
+struct SceneOverlay {
+  std::vector<LineVertex> lines; // segments: bones, then correspondences
+  std::vector<NodeMark> nodes;
+};
+
+// The overlay of the session's shown frame: the reference (at `reference`, left out when `show_reference`
+// is off, with its correspondences) and the target (at `target`).
+SceneOverlay scene_overlay(const Session& session, const ViewState& state, const Placement& reference,
+                           const Placement& target);
+
+} // namespace retarget2d::viewer

@@ -1,0 +1,65 @@
+#include "session.h"
+
+#include "retarget2d/error.h"
+#include "retarget2d/image/read_image.h"
+#include "retarget2d/mesh/mesh_mask.h"
+#include "retarget2d/transfer/target_from_image.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <filesystem>
+
+namespace retarget2d::viewer {
+
+Session::Session(const std::string& reference, const std::string& target, int triangles) {
+  Sequence sequence = read_sequence(reference);
+  const std::string picture = (std::filesystem::path(reference) / "image.png").string();
+  if (std::filesystem::exists(picture)) {
+    reference_texture_ = read_image(picture).bgra;
+  } else { // a sequence without its drawing (Sumner's): the base pose's silhouette, light grey
+    cv::Mat mask = mesh_mask(sequence.base);
+    reference_texture_ = cv::Mat(mask.size(), CV_8UC4, cv::Scalar(200, 200, 200, 255));
+    reference_texture_.setTo(cv::Scalar(0, 0, 0, 0), mask == 0);
+  }
+  TargetCharacter character = target_from_image(read_image(target), target, {triangles});
+  target_texture_ = character.texture;
+  MotionJoints joints;
+  try {
+    joints = motion_joints(sequence);
+  } catch (const InputError& e) {
+    rethrow_with_file(reference, e);
+  }
+  try {
+    rt_ = std::make_unique<Retargeter>(std::move(sequence), std::move(character.mesh.mesh),
+                                       std::move(character.skeleton), RetargetOptions{}, &joints,
+                                       std::move(character.stems));
+  } catch (const InputError& e) {
+    rethrow_with_file(target, e);
+  }
+  if (rt_->match().pairs.size() < 3)
+    throw InputError(target + ": its skeleton cannot be matched to the reference's (" +
+                     std::to_string(rt_->match().pairs.size()) + " node pairs)");
+}
+
+bool Session::update(ViewState& state) {
+  bool changed = false;
+  if (state.weights_dirty) {
+    rt_->set_weights(state.eta, state.gamma);
+    state.weights_dirty = false, changed = true;
+  }
+  if (state.beta_dirty) {
+    rt_->set_beta({static_cast<Beta::Kind>(state.beta), state.beta_value});
+    state.beta_dirty = false, changed = true;
+  }
+  if (state.transfer_dirty) {
+    rt_->set_transfer(state.feet ? Transfer::Feet : Transfer::Rotations);
+    state.transfer_dirty = false, changed = true;
+  }
+  state.frame = std::clamp(state.frame, 0, rt_->frames() - 1);
+  if (!changed && state.frame == shown_frame_) return false;
+  shown_ = rt_->frame(state.frame);
+  shown_frame_ = state.frame;
+  return true;
+}
+
+} // namespace retarget2d::viewer

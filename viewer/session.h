@@ -1,0 +1,55 @@
+#pragma once
+// The viewer's state and the work it asks for. The panels edit ViewState and raise its dirty flags; once per
+// frame, after the UI, Session::update applies them to the retargeter and solves the shown frame. No GL
+// here, so the tests drive it headless.
+#include "retarget2d/transfer/retargeter.h"
+
+#include <opencv2/core.hpp>
+
+#include <memory>
+#include <string>
+
+namespace retarget2d::viewer {
+
+// What the panels edit.
+struct ViewState {
+  int frame = 0;     // reference frame shown, 0-based
+  bool playing = true;
+  float fps = 12;    // playback rate
+  float eta = 0.5f;  // matching weights (the paper's step 1 and step 2 cues)
+  float gamma = 0.5f;
+  int beta = 0;      // Beta::Kind: one, alpha, a number
+  float beta_value = 1;
+  bool feet = false; // foot placement instead of the rotation copy
+  bool reference = true, skeletons = true, labels = true, matches = true, wireframe = false;
+  // Raised by the panels, cleared by Session::update.
+  bool weights_dirty = false, beta_dirty = false, transfer_dirty = false;
+};
+
+// A retargeting session: the reference sequence and the target drawing, loaded once.
+class Session {
+public:
+  // Reads the reference SEQUENCE folder and the target IMAGE, meshes the target into about `triangles`
+  // triangles and builds the retargeter (the match, the factorised solver). Throws InputError naming the
+  // file at fault.
+  Session(const std::string& reference, const std::string& target, int triangles = 2000);
+
+  // Applies what the panels changed (weights: a re-match; beta: the right-hand side; foot placement: one
+  // refactorisation), then solves state.frame if it or anything else changed. Returns whether it solved.
+  bool update(ViewState& state);
+
+  const Retargeter& retargeter() const { return *rt_; }
+  const RetargetFrame& shown() const { return shown_; }
+  int shown_frame() const { return shown_frame_; }
+  // BGRA pictures for the two meshes, the image's size (the reference's: its image.png, or its silhouette).
+  const cv::Mat& reference_texture() const { return reference_texture_; }
+  const cv::Mat& target_texture() const { return target_texture_; }
+
+private:
+  std::unique_ptr<Retargeter> rt_;
+  cv::Mat reference_texture_, target_texture_;
+  RetargetFrame shown_;
+  int shown_frame_ = -1;
+};
+
+} // namespace retarget2d::viewer

@@ -62,6 +62,7 @@ add_library(retarget2d_core
   src/transfer/leg_slits.cpp
   src/transfer/reference_joints.cpp
   src/transfer/target_from_image.cpp
+  src/transfer/character_retargeter.cpp
 )
 add_library(retarget2d::core ALIAS retarget2d_core)
 target_include_directories(retarget2d_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,9 +1,8 @@
 #include "session.h"
 
-#include "retarget2d/error.h"
 #include "retarget2d/image/read_image.h"
 #include "retarget2d/mesh/mesh_mask.h"
-#include "retarget2d/transfer/target_from_image.h"
+#include "retarget2d/transfer/character_retargeter.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -23,22 +22,7 @@ Session::Session(const std::string& reference, const std::string& target, int tr
   }
   TargetCharacter character = target_from_image(read_image(target), target, {triangles});
   target_texture_ = character.texture;
-  MotionJoints joints;
-  try {
-    joints = motion_joints(sequence);
-  } catch (const InputError& e) {
-    rethrow_with_file(reference, e);
-  }
-  try {
-    rt_ = std::make_unique<Retargeter>(std::move(sequence), std::move(character.mesh.mesh),
-                                       std::move(character.skeleton), RetargetOptions{}, &joints,
-                                       std::move(character.stems));
-  } catch (const InputError& e) {
-    rethrow_with_file(target, e);
-  }
-  if (rt_->match().pairs.size() < 3)
-    throw InputError(target + ": its skeleton cannot be matched to the reference's (" +
-                     std::to_string(rt_->match().pairs.size()) + " node pairs)");
+  rt_ = character_retargeter(std::move(sequence), std::move(character), RetargetOptions{}, reference, target);
 }
 
 bool Session::update(ViewState& state) {

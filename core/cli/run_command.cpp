@@ -4,7 +4,7 @@
 #include "retarget2d/image/read_image.h"
 #include "retarget2d/io/match_json.h"
 #include "retarget2d/io/run_export.h"
-#include "retarget2d/transfer/target_from_image.h"
+#include "retarget2d/transfer/character_retargeter.h"
 
 #include <nlohmann/json.hpp>
 
@@ -103,21 +103,13 @@ int run_command(const RunArgs& args) {
   }
 
   t = std::chrono::steady_clock::now();
-  std::unique_ptr<Retargeter> rt;
-  try {
-    rt = std::make_unique<Retargeter>(std::move(sequence), std::move(target.mesh.mesh), std::move(target.skeleton),
-                                      options, &joints, std::move(target.stems));
-  } catch (const InputError& e) {
-    rethrow_with_file(args.target, e);
-  }
-  // Fewer than three pairs leave the orientation and most bones undetermined: nothing to transfer.
-  if (rt->match().pairs.size() < 3)
-    throw InputError(args.target + ": its skeleton cannot be matched to the reference's (" +
-                     std::to_string(rt->match().pairs.size()) + " node pairs)");
+  const cv::Mat texture = target.texture, flanks = target.flanks;
+  const std::unique_ptr<Retargeter> rt =
+      character_retargeter(std::move(sequence), std::move(target), options, args.reference, args.target, &joints);
   const double prepare_s = since(t);
 
-  exports.flanks = target.flanks;
-  const RunReport report = write_run(*rt, target.texture, args.output, exports,
+  exports.flanks = flanks;
+  const RunReport report = write_run(*rt, texture, args.output, exports,
                                      {{"target_s", target_s}, {"joints_s", joints_s}, {"prepare_s", prepare_s}});
   if (args.json)
     std::cout << nlohmann::json{{"reference", args.reference},

@@ -1,0 +1,33 @@
+#include "retarget2d/transfer/character_retargeter.h"
+
+#include "retarget2d/error.h"
+
+namespace retarget2d {
+
+std::unique_ptr<Retargeter> character_retargeter(Sequence reference, TargetCharacter target,
+                                                 const RetargetOptions& options, const std::string& reference_name,
+                                                 const std::string& target_name, const MotionJoints* joints) {
+  MotionJoints found;
+  if (!joints) {
+    try {
+      found = motion_joints(reference);
+    } catch (const InputError& e) {
+      rethrow_with_file(reference_name, e);
+    }
+    joints = &found;
+  }
+  std::unique_ptr<Retargeter> rt;
+  try {
+    rt = std::make_unique<Retargeter>(std::move(reference), std::move(target.mesh.mesh), std::move(target.skeleton),
+                                      options, joints, std::move(target.stems));
+  } catch (const InputError& e) {
+    rethrow_with_file(target_name, e);
+  }
+  // Fewer than three pairs leave the orientation and most bones undetermined: nothing to transfer.
+  if (rt->match().pairs.size() < 3)
+    throw InputError(target_name + ": its skeleton cannot be matched to the reference's (" +
+                     std::to_string(rt->match().pairs.size()) + " node pairs)");
+  return rt;
+}
+
+} // namespace retarget2d

@@ -20,6 +20,15 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GIF REQUIRED IMPORTED_TARGET libgif)
+# The Python module (core/python) and its tests run on Debian's interpreter, the one python3-numpy and
+# pybind11-dev serve (a pyenv or venv python3 earlier on PATH may lack both).
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python 3 COMPONENTS Interpreter Development.Module REQUIRED)
+find_package(pybind11 CONFIG REQUIRED)
+
 
 # Warnings on everywhere, as errors nowhere: a new compiler's new warning must not break a user's build.
 add_library(retarget2d_warnings INTERFACE)

@@ -84,3 +84,7 @@ target_link_libraries(retarget2d_core PUBLIC ${CHOLMOD_LIBRARY})
 add_executable(retarget2d cli/main.cpp cli/mesh_command.cpp cli/skeleton_command.cpp cli/draw_command.cpp
   cli/joints_command.cpp cli/match_command.cpp cli/run_command.cpp)
 target_link_libraries(retarget2d PRIVATE retarget2d::core CLI11::CLI11 nlohmann_json::nlohmann_json retarget2d_warnings)
+
+# The Python module links the core into a shared object.
+set_target_properties(retarget2d_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_subdirectory(python)

@@ -56,4 +56,11 @@ target_compile_definitions(test_viewer PRIVATE RETARGET2D_SOURCE_DIR="${PROJECT_
   RETARGET2D_VIEWER="$<TARGET_FILE:retarget2d-viewer>")
 add_dependencies(test_viewer retarget2d-viewer)
 
+# The Python module, and every example script, on Debian's interpreter.
+set(RETARGET2D_PYTHON_ENV "PYTHONPATH=$<TARGET_FILE_DIR:retarget2d_python>" "RETARGET2D_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+add_test(NAME Python.Module COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_module.py)
+set_tests_properties(Python.Module PROPERTIES ENVIRONMENT "${RETARGET2D_PYTHON_ENV}")
+add_test(NAME Python.Examples COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_examples.py)
+set_tests_properties(Python.Examples PROPERTIES ENVIRONMENT "${RETARGET2D_PYTHON_ENV}")
+
 add_subdirectory(bench)

@@ -24,11 +24,19 @@ void timeline(ViewState& s, const PanelInfo& info) {
 }
 
 void matching(ViewState& s) {
-  // A re-match costs tens of milliseconds: applied when the slider is let go, not at every step of a drag.
+  int matcher = s.paper ? 1 : 0;
+  const char* matchers[] = {"default (body plan)", "the paper's"};
+  if (ImGui::Combo("matcher", &matcher, matchers, 2)) s.paper = matcher == 1, s.match_dirty = true;
+  // A re-match costs milliseconds to tens of them: applied when the slider is let go, not at every step.
   ImGui::SliderFloat("eta (bone angles)", &s.eta, 0, 1, "%.2f");
-  s.weights_dirty |= ImGui::IsItemDeactivatedAfterEdit();
+  s.match_dirty |= ImGui::IsItemDeactivatedAfterEdit();
   ImGui::SliderFloat("gamma (bone lengths)", &s.gamma, 0, 1, "%.2f");
-  s.weights_dirty |= ImGui::IsItemDeactivatedAfterEdit();
+  s.match_dirty |= ImGui::IsItemDeactivatedAfterEdit();
+  if (!s.paper) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("The body plan picks the pairs; the weights only score them.");
+    ImGui::PopStyleColor();
+  }
 }
 
 void transfer(ViewState& s) {

@@ -27,9 +27,10 @@ Session::Session(const std::string& reference, const std::string& target, int tr
 
 bool Session::update(ViewState& state) {
   bool changed = false;
-  if (state.weights_dirty) {
+  if (state.match_dirty) {
+    if ((rt_->options().matcher == "paper") != state.paper) rt_->set_matcher(state.paper ? "paper" : "default");
     rt_->set_weights(state.eta, state.gamma);
-    state.weights_dirty = false, changed = true;
+    state.match_dirty = false, changed = true;
   }
   if (state.beta_dirty) {
     rt_->set_beta({static_cast<Beta::Kind>(state.beta), state.beta_value});

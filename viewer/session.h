@@ -16,14 +16,15 @@ struct ViewState {
   int frame = 0;     // reference frame shown, 0-based
   bool playing = true;
   float fps = 12;    // playback rate
-  float eta = 0.5f;  // matching weights (the paper's step 1 and step 2 cues)
+  bool paper = false; // the paper's matcher (the weights pick its pairs) instead of the default one
+  float eta = 0.5f;   // matching weights (the paper's step 1 and step 2 cues)
   float gamma = 0.5f;
   int beta = 0;      // Beta::Kind: one, alpha, a number
   float beta_value = 1;
   bool feet = false; // foot placement instead of the rotation copy
   bool reference = true, skeletons = true, labels = true, matches = true, wireframe = false;
   // Raised by the panels, cleared by Session::update.
-  bool weights_dirty = false, beta_dirty = false, transfer_dirty = false;
+  bool match_dirty = false, beta_dirty = false, transfer_dirty = false;
 };
 
 // A retargeting session: the reference sequence and the target drawing, loaded once.
@@ -34,8 +35,9 @@ public:
   // file at fault.
   Session(const std::string& reference, const std::string& target, int triangles = 2000);
 
-  // Applies what the panels changed (weights: a re-match; beta: the right-hand side; foot placement: one
-  // refactorisation), then solves state.frame if it or anything else changed. Returns whether it solved.
+  // Applies what the panels changed (the matcher or its weights: a re-match; beta: the right-hand side; foot
+  // placement: one refactorisation), then solves state.frame if it or anything else changed. Returns whether
+  // it solved.
   bool update(ViewState& state);
 
   const Retargeter& retargeter() const { return *rt_; }

@@ -14,40 +14,9 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
-#include <sstream>
 
 namespace retarget2d::cli {
 namespace {
-
-Beta parse_beta(const std::string& s) {
-  if (s == "one") return {};
-  if (s == "alpha") return {Beta::Alpha, 1};
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || *end != '\0' || !(v > 0) || !std::isfinite(v))
-    throw InputError("--beta " + s + ": must be one, alpha or a positive number");
-  return {Beta::Number, v};
-}
-
-RunExport parse_formats(const std::string& list) {
-  RunExport e;
-  e.obj = e.png = e.mp4 = e.gif = false;
-  std::stringstream in(list);
-  std::string f;
-  while (std::getline(in, f, ',')) {
-    if (f == "obj")
-      e.obj = true;
-    else if (f == "png")
-      e.png = true;
-    else if (f == "mp4")
-      e.mp4 = true;
-    else if (f == "gif")
-      e.gif = true;
-    else
-      throw InputError("--formats " + list + ": unknown format '" + f + "' (obj, png, mp4, gif)");
-  }
-  return e;
-}
 
 double since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
@@ -58,12 +27,12 @@ double since(std::chrono::steady_clock::time_point t) {
 int run_command(const RunArgs& args) {
   const auto start = std::chrono::steady_clock::now();
   RetargetOptions options;
-  options.beta = parse_beta(args.beta);
+  options.beta = beta_from_string(args.beta, "--beta");
   options.root_scale = args.root_scale;
   options.carry_gradients = args.carry_gradients;
   options.matcher = args.matcher;
   options.match.eta = args.eta, options.match.gamma = args.gamma;
-  RunExport exports = parse_formats(args.formats);
+  RunExport exports = run_export_formats(args.formats, "--formats");
   options.transfer = args.transfer == "feet" ? Transfer::Feet : Transfer::Rotations;
   if (isatty(fileno(stderr)))
     exports.progress = [](const char* stage, int done, int total) {

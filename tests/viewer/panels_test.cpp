@@ -38,7 +38,7 @@ protected:
 
 bool same(const ViewState& a, const ViewState& b) {
   return a.frame == b.frame && a.playing == b.playing && a.eta == b.eta && a.gamma == b.gamma && a.beta == b.beta &&
-         a.feet == b.feet && !b.weights_dirty && !b.beta_dirty && !b.transfer_dirty;
+         a.feet == b.feet && !b.match_dirty && !b.beta_dirty && !b.transfer_dirty;
 }
 
 } // namespace
@@ -67,5 +67,5 @@ TEST_F(Panels, SpacePlaysOrPausesAndArrowsStep) {
   frame(state);
   frame(state, {2}); // left twice from 1: round to the last frame
   EXPECT_EQ(state.frame, info.frames - 1);
-  EXPECT_FALSE(state.weights_dirty || state.beta_dirty || state.transfer_dirty); // no re-solve asked for
+  EXPECT_FALSE(state.match_dirty || state.beta_dirty || state.transfer_dirty); // no re-solve asked for
 }

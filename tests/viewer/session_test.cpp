@@ -43,12 +43,21 @@ TEST(ViewerSession, SolvesOnlyWhatChanged) {
   EXPECT_TRUE(s.update(state));
   EXPECT_LT((s.shown().V - one).rowwise().norm().maxCoeff(), 1e-6); // back to the same solve
 
-  state.eta = 0.9f, state.gamma = 0.1f, state.weights_dirty = true;
+  // The paper's matcher picks its pairs by the weights (the default one by the body plan): moving them
+  // moves the target.
+  state.paper = true, state.match_dirty = true;
   EXPECT_TRUE(s.update(state));
-  EXPECT_FALSE(state.weights_dirty);
+  EXPECT_FALSE(state.match_dirty);
+  EXPECT_EQ(s.retargeter().match().matcher, "paper");
+  const Eigen::MatrixX2d paper = s.shown().V;
+  state.eta = 1.0f, state.gamma = 0.0f, state.match_dirty = true;
+  EXPECT_TRUE(s.update(state));
   EXPECT_GE(s.retargeter().match().pairs.size(), 3u);
-  state.eta = state.gamma = 0.5f, state.weights_dirty = true;
-  s.update(state);
+  EXPECT_GT((s.shown().V - paper).rowwise().norm().maxCoeff(), 1.0);
+  state = ViewState{}, state.frame = 4, state.match_dirty = true; // back to the default matcher
+  EXPECT_TRUE(s.update(state));
+  EXPECT_EQ(s.retargeter().match().matcher, "default");
+  EXPECT_LT((s.shown().V - one).rowwise().norm().maxCoeff(), 1e-6);
 
   state.frame = 10000; // past the end: the last frame
   EXPECT_TRUE(s.update(state));

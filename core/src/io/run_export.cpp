@@ -20,8 +20,30 @@
 #include <cstdio>
 #include <filesystem>
 #include <random>
+#include <sstream>
 
 namespace retarget2d {
+
+RunExport run_export_formats(const std::string& list, const std::string& option) {
+  RunExport e;
+  e.obj = e.png = e.mp4 = e.gif = false;
+  std::stringstream in(list);
+  std::string f;
+  while (std::getline(in, f, ',')) {
+    if (f == "obj")
+      e.obj = true;
+    else if (f == "png")
+      e.png = true;
+    else if (f == "mp4")
+      e.mp4 = true;
+    else if (f == "gif")
+      e.gif = true;
+    else
+      throw InputError(option + " " + list + ": unknown format '" + f + "' (obj, png, mp4, gif)");
+  }
+  return e;
+}
+
 namespace fs = std::filesystem;
 namespace {
 

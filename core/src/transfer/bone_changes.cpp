@@ -1,8 +1,21 @@
 #include "retarget2d/transfer/bone_changes.h"
 
+#include "retarget2d/error.h"
+
 #include <cmath>
+#include <cstdlib>
 
 namespace retarget2d {
+
+Beta beta_from_string(const std::string& s, const std::string& option) {
+  if (s == "one") return {};
+  if (s == "alpha") return {Beta::Alpha, 1};
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || *end != '\0' || !(v > 0) || !std::isfinite(v))
+    throw InputError(option + " " + s + ": must be one, alpha or a positive number");
+  return {Beta::Number, v};
+}
 
 std::vector<BoneChange> bone_changes(const Eigen::MatrixX2d& base, const Eigen::MatrixX2d& frame,
                                      const Eigen::MatrixX2i& bones, const Beta& beta) {

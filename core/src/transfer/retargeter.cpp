@@ -194,6 +194,13 @@ void Retargeter::set_weights(double eta, double gamma) {
   factorise();
 }
 
+void Retargeter::set_matcher(const std::string& matcher) {
+  if (matcher != "default" && matcher != "paper") throw InputError("matcher " + matcher + ": must be default or paper");
+  options_.matcher = matcher;
+  rematch();
+  factorise();
+}
+
 void Retargeter::set_transfer(Transfer transfer) {
   options_.transfer = transfer;
   factorise();

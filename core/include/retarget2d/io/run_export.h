@@ -17,6 +17,10 @@ struct RunExport {
   std::function<void(const char* stage, int done, int total)> progress;
 };
 
+// RunExport's formats from a comma-separated list of obj, png, mp4 and gif (the rest as default). Throws
+// InputError naming `option` (e.g. "--formats") for an unknown format.
+RunExport run_export_formats(const std::string& list, const std::string& option = "formats");
+
 // What a whole run measured, as report.json holds it.
 struct RunReport {
   int frames = 0, flipped = 0; // flipped triangles summed over all frames

@@ -1,5 +1,6 @@
 #pragma once
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 namespace retarget2d {
@@ -9,6 +10,10 @@ struct Beta {
   enum Kind { One, Alpha, Number } kind = One;
   double value = 1; // for Number
 };
+
+// Beta from its spelling on the command line and in Python: "one", "alpha" or a positive number. Throws
+// InputError naming `option` (e.g. "--beta") otherwise.
+Beta beta_from_string(const std::string& text, const std::string& option = "beta");
 
 // The change of every bone from the base pose to one frame (method eqs. 9 to 13), as a 2 by 2 matrix in the
 // bone's own frame: scale along the bone by alpha (its length ratio) and across it by beta, then rotate by

@@ -127,6 +127,10 @@ public:
   // and the constrained vertices only: the root's, the nodes' and, with foot placement, the feet's, which
   // stay unless the match moves them).
   void set_weights(double eta, double gamma);
+  // The default matcher or the paper's ("default", "paper"; InputError otherwise): re-matches as set_weights
+  // does. The weights pick the paper matcher's pairs; the default matcher's come from the body plan, and the
+  // weights only score them.
+  void set_matcher(const std::string& matcher);
   // A new cross-bone scale: only the per-frame right-hand side changes.
   void set_beta(const Beta& beta) { options_.beta = beta; }
   // Rotation copy or foot placement: foot placement adds constraints at the feet, so switching refactorises

@@ -1,0 +1,36 @@
+#pragma once
+// What the Python module holds: the core's objects with the file each came from (for error messages), and
+// the retargeter with the picture its frames are rendered from. Data only.
+#include "retarget2d/io/sequence_io.h"
+#include "retarget2d/transfer/retargeter.h"
+#include "retarget2d/transfer/target_from_image.h"
+
+#include <pybind11/pybind11.h>
+
+#include <memory>
+#include <string>
+
+namespace retarget2d::python {
+
+namespace py = pybind11;
+using namespace pybind11::literals;
+
+struct ReferenceSequence {
+  Sequence sequence;
+  std::string path;
+};
+
+struct TargetDrawing {
+  TargetCharacter character;
+  std::string path;
+};
+
+struct Transfer2D {
+  std::unique_ptr<Retargeter> retargeter;
+  cv::Mat texture, flanks; // the target's, for write()
+};
+
+void bind_io(py::module_& m);
+void bind_transfer(py::module_& m);
+
+} // namespace retarget2d::python

@@ -49,9 +49,10 @@ target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE RETARGET2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli retarget2d)
 
-# The viewer: its session, overlay and panels headless, the program under Xvfb.
-retarget2d_test(test_viewer viewer/session_test.cpp viewer/panels_test.cpp viewer/viewer_test.cpp)
-target_link_libraries(test_viewer PRIVATE retarget2d_viewer_ui)
+# The viewer: its session, overlay, panels and console headless, the program under Xvfb.
+retarget2d_test(test_viewer viewer/session_test.cpp viewer/panels_test.cpp viewer/console_test.cpp
+  viewer/viewer_test.cpp)
+target_link_libraries(test_viewer PRIVATE retarget2d_viewer_ui retarget2d_viewer_console)
 target_compile_definitions(test_viewer PRIVATE RETARGET2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RETARGET2D_VIEWER="$<TARGET_FILE:retarget2d-viewer>")
 add_dependencies(test_viewer retarget2d-viewer)

@@ -1,6 +1,7 @@
 // retarget2d-viewer: the reference's motion retargeted onto the target live, frame by frame, as the timeline
 // plays or is scrubbed. The window, the frame loop and the screenshot; the UI is panels.cpp, the work
-// session.cpp, the drawing renderer.cpp and scene.cpp.
+// session.cpp, the drawing renderer.cpp and scene.cpp, the Python console console.cpp.
+#include "console.h"
 #include "panels.h"
 #include "renderer.h"
 #include "scene.h"
@@ -58,6 +59,8 @@ int main(int argc, char** argv) {
   app.add_option("--triangles", triangles, "target mesh size")->default_val(triangles)->check(CLI::Range(50, 200000));
   app.add_option("--frame", frame, "frame to start on (0-based)")->default_val(frame)->check(CLI::NonNegativeNumber);
   app.add_option("--screenshot", screenshot, "render that frame to this PNG and exit");
+  std::vector<std::string> lines;
+  app.add_option("--python", lines, "a line for the console to run first, e.g. \"view.beta = 1.5\" (repeatable)");
   app.add_option("--width", width, "window width")->default_val(width)->check(CLI::Range(320, 8192));
   app.add_option("--height", height, "window height")->default_val(height)->check(CLI::Range(240, 8192));
   try {
@@ -98,6 +101,8 @@ int main(int argc, char** argv) {
     ImGui::StyleColorsLight();
     ImGui_ImplGlfw_InitForOpenGL(window, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
+    Console console(RETARGET2D_PYTHON_DIR);
+    for (const std::string& line : lines) console.run(line, state, session);
     { // the GL objects go before the context
       Renderer renderer(RETARGET2D_SHADER_DIR);
       const Retargeter& rt = session.retargeter();
@@ -123,8 +128,12 @@ int main(int argc, char** argv) {
         ImGui::NewFrame();
         const RetargetFrame& shown = session.shown();
         draw_panels(state, {rt.frames(), shown.solve_ms, shown.flipped, static_cast<int>(rt.match().pairs.size()),
-                            rt.match().confidence});
-        // The work, once, after the UI.
+                            rt.match().confidence, &console.log()});
+        // The work, once, after the UI: the console's line first (it edits the state as the panels do).
+        if (state.command_dirty) {
+          console.run(state.command.data(), state, session);
+          state.command.fill('\0'), state.command_dirty = false;
+        }
         if (session.update(state)) {
           renderer.set_positions(ref_mesh, rt.reference().frames[static_cast<size_t>(state.frame)]);
           renderer.set_positions(target_mesh, session.shown().V);

@@ -56,6 +56,24 @@ void display(ViewState& s) {
   ImGui::Checkbox("correspondences", &s.matches);
 }
 
+void console(ViewState& s, const std::vector<std::string>& log) {
+  ImGui::SetNextWindowPos(ImVec2(8, ImGui::GetIO().DisplaySize.y - 208), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(560, 200), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Python");
+  const float input = ImGui::GetFrameHeightWithSpacing();
+  ImGui::BeginChild("log", ImVec2(0, -input));
+  for (const std::string& line : log) ImGui::TextWrapped("%s", line.c_str());
+  if (ImGui::GetScrollY() >= ImGui::GetScrollMaxY()) ImGui::SetScrollHereY(1.0f); // follow the newest line
+  ImGui::EndChild();
+  ImGui::PushItemWidth(-1);
+  if (ImGui::InputText("##line", s.command.data(), s.command.size(), ImGuiInputTextFlags_EnterReturnsTrue)) {
+    s.command_dirty = s.command[0] != '\0';
+    ImGui::SetKeyboardFocusHere(-1); // keep typing
+  }
+  ImGui::PopItemWidth();
+  ImGui::End();
+}
+
 } // namespace
 
 void draw_panels(ViewState& state, const PanelInfo& info) {
@@ -73,6 +91,7 @@ void draw_panels(ViewState& state, const PanelInfo& info) {
   ImGui::Text("frame solved in %.1f ms, %d turned triangles", info.solve_ms, info.flipped);
   ImGui::PopItemWidth();
   ImGui::End();
+  if (info.console) console(state, *info.console);
 }
 
 } // namespace retarget2d::viewer

@@ -3,6 +3,9 @@
 // happens in Session::update, after the UI).
 #include "session.h"
 
+#include <string>
+#include <vector>
+
 namespace retarget2d::viewer {
 
 // What the panels show but do not edit.
@@ -11,9 +14,11 @@ struct PanelInfo {
   double solve_ms = 0;
   int flipped = 0, pairs = 0;
   double confidence = 0;
+  const std::vector<std::string>* console = nullptr; // the console's log; no console window without it
 };
 
-// One window, a section per concern: timeline, matching, transfer, display, the last solve.
+// One window, a section per concern: timeline, matching, transfer, display, the last solve; and the
+// console's window.
 void draw_panels(ViewState& state, const PanelInfo& info);
 
 } // namespace retarget2d::viewer

@@ -6,6 +6,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <array>
 #include <memory>
 #include <string>
 
@@ -23,6 +24,8 @@ struct ViewState {
   float beta_value = 1;
   bool feet = false; // foot placement instead of the rotation copy
   bool reference = true, skeletons = true, labels = true, matches = true, wireframe = false;
+  std::array<char, 512> command{}; // the console's input line
+  bool command_dirty = false;      // it was entered: the console runs it after the UI
   // Raised by the panels, cleared by Session::update.
   bool match_dirty = false, beta_dirty = false, transfer_dirty = false;
 };

@@ -1,0 +1,113 @@
+#include "console.h"
+
+#include "retarget2d/error.h"
+#include "retarget2d/transfer/bone_changes.h"
+
+#include <pybind11/eigen.h>
+#include <pybind11/embed.h>
+#include <pybind11/stl.h>
+
+#include <sstream>
+
+namespace py = pybind11;
+using namespace pybind11::literals;
+
+namespace retarget2d::viewer {
+namespace {
+
+// What `view` reaches while a line runs.
+struct View {
+  ViewState* state = nullptr;
+  const Session* session = nullptr;
+};
+
+} // namespace
+} // namespace retarget2d::viewer
+
+PYBIND11_EMBEDDED_MODULE(retarget2d_viewer, m) {
+  using retarget2d::viewer::View;
+  py::register_exception<retarget2d::InputError>(m, "InputError", PyExc_ValueError);
+  py::class_<View>(m, "View", "the viewer's state: what the panels show and edit")
+      .def_property(
+          "frame", [](const View& v) { return v.state->frame; }, [](View& v, int t) { v.state->frame = t; },
+          "the frame shown (0-based; clamped to the motion)")
+      .def_property_readonly("frames", [](const View& v) { return v.session->retargeter().frames(); })
+      .def_property(
+          "playing", [](const View& v) { return v.state->playing; }, [](View& v, bool p) { v.state->playing = p; })
+      .def_property(
+          "fps", [](const View& v) { return v.state->fps; }, [](View& v, float f) { v.state->fps = f; })
+      .def_property(
+          "eta", [](const View& v) { return v.state->eta; },
+          [](View& v, float e) { v.state->eta = e, v.state->match_dirty = true; })
+      .def_property(
+          "gamma", [](const View& v) { return v.state->gamma; },
+          [](View& v, float g) { v.state->gamma = g, v.state->match_dirty = true; })
+      .def_property(
+          "matcher", [](const View& v) { return v.state->paper ? "paper" : "default"; },
+          [](View& v, const std::string& m) {
+            if (m != "default" && m != "paper") throw py::value_error("matcher " + m + ": must be default or paper");
+            v.state->paper = m == "paper", v.state->match_dirty = true;
+          })
+      .def_property(
+          "beta",
+          [](const View& v) -> py::object {
+            if (v.state->beta == retarget2d::Beta::Number) return py::float_(v.state->beta_value);
+            return py::str(v.state->beta == retarget2d::Beta::Alpha ? "alpha" : "one");
+          },
+          [](View& v, const py::object& b) {
+            const retarget2d::Beta beta = retarget2d::beta_from_string(py::str(b).cast<std::string>());
+            v.state->beta = beta.kind, v.state->beta_value = static_cast<float>(beta.value);
+            v.state->beta_dirty = true;
+          },
+          "one, alpha or a positive number")
+      .def_property(
+          "feet", [](const View& v) { return v.state->feet; },
+          [](View& v, bool f) { v.state->feet = f, v.state->transfer_dirty = true; }, "foot placement")
+      .def_property_readonly(
+          "vertices", [](const View& v) { return v.session->shown().V; }, "the shown frame's target vertices")
+      .def_property_readonly(
+          "pairs",
+          [](const View& v) {
+            py::list out;
+            for (const auto& p : v.session->retargeter().match().pairs)
+              out.append(py::make_tuple(p.reference, p.target));
+            return out;
+          },
+          "matched (reference, target) node ids");
+}
+
+namespace retarget2d::viewer {
+
+Console::Console(const std::string& module_dir) {
+  static py::scoped_interpreter interpreter;
+  py::module_::import("sys").attr("path").attr("insert")(0, module_dir);
+  py::exec("import retarget2d_viewer, io, sys, traceback", py::globals());
+  log_.push_back("Python " + py::module_::import("platform").attr("python_version")().cast<std::string>() +
+                 ": `view` is the viewer (see dir(view)); import retarget2d for the module");
+}
+
+void Console::run(const std::string& line, ViewState& state, const Session& session) {
+  log_.push_back(">>> " + line);
+  // One `view` for the process, as there is one interpreter: a line may keep it (`v = view`) for the next.
+  static View view;
+  view = {&state, &session};
+  py::dict scope = py::globals();
+  scope["view"] = py::cast(&view, py::return_value_policy::reference);
+  py::object out = py::module_::import("io").attr("StringIO")();
+  py::module_ sys = py::module_::import("sys");
+  const py::object saved_out = sys.attr("stdout"), saved_err = sys.attr("stderr");
+  sys.attr("stdout") = out, sys.attr("stderr") = out;
+  try { // compiled as Python's own prompt compiles a line: an expression statement echoes its value
+    const py::module_ builtins = py::module_::import("builtins");
+    builtins.attr("exec")(builtins.attr("compile")(line, "<console>", "single"), scope);
+  } catch (const py::error_already_set& e) {
+    py::print(std::string(e.what()).substr(0, std::string(e.what()).find('\n')), "file"_a = out);
+  } catch (const std::exception& e) {
+    py::print(e.what(), "file"_a = out);
+  }
+  sys.attr("stdout") = saved_out, sys.attr("stderr") = saved_err;
+  std::istringstream text(out.attr("getvalue")().cast<std::string>());
+  for (std::string l; std::getline(text, l);) log_.push_back(l);
+}
+
+} // namespace retarget2d::viewer

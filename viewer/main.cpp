@@ -39,13 +39,19 @@ Placement fit(const Eigen::Vector4d& box, float x0, float y0, float w, float h) 
 // x0 y0 x1 y1 of the given positions, grown by `grow` of its size on every side.
 Eigen::Vector4d box(const std::vector<Eigen::MatrixX2d>& sets, double grow) {
   Eigen::Vector2d lo = sets[0].colwise().minCoeff(), hi = sets[0].colwise().maxCoeff();
-  for (const auto& V : sets) lo = lo.cwiseMin(V.colwise().minCoeff().transpose()), hi = hi.cwiseMax(V.colwise().maxCoeff().transpose());
+  for (const auto& V : sets) {
+    lo = lo.cwiseMin(V.colwise().minCoeff().transpose());
+    hi = hi.cwiseMax(V.colwise().maxCoeff().transpose());
+  }
   const Eigen::Vector2d g = grow * (hi - lo);
   return {lo.x() - g.x(), lo.y() - g.y(), hi.x() + g.x(), hi.y() + g.y()};
 }
 
 ImU32 label_colour(char label) {
-  return label == 'A' ? IM_COL32(220, 30, 40, 255) : label == 'C' ? IM_COL32(240, 160, 0, 255) : IM_COL32(30, 90, 220, 255);
+  // As the core's overlays draw them: junctions red, connections orange, ends blue.
+  return label == 'A'   ? IM_COL32(220, 30, 40, 255)
+         : label == 'C' ? IM_COL32(240, 160, 0, 255)
+                        : IM_COL32(30, 90, 220, 255);
 }
 
 } // namespace
@@ -56,6 +62,8 @@ int main(int argc, char** argv) {
   int triangles = 2000, frame = 0, width = 1280, height = 720;
   app.add_option("--reference", reference, "reference SEQUENCE folder (OBJ frames)")->required();
   app.add_option("--target", target, "target character image")->required();
+  std::string reference_image;
+  app.add_option("--reference-image", reference_image, "the reference's picture (default: SEQUENCE/image.png)");
   app.add_option("--triangles", triangles, "target mesh size")->default_val(triangles)->check(CLI::Range(50, 200000));
   app.add_option("--frame", frame, "frame to start on (0-based)")->default_val(frame)->check(CLI::NonNegativeNumber);
   app.add_option("--screenshot", screenshot, "render that frame to this PNG and exit");
@@ -71,7 +79,7 @@ int main(int argc, char** argv) {
 
   try {
     // Everything the input can get wrong is found before a window opens.
-    Session session(reference, target, triangles);
+    Session session(reference, target, triangles, reference_image);
     ViewState state;
     state.frame = frame;
     if (frame >= session.retargeter().frames())
@@ -138,11 +146,14 @@ int main(int argc, char** argv) {
           renderer.set_positions(ref_mesh, rt.reference().frames[static_cast<size_t>(state.frame)]);
           renderer.set_positions(target_mesh, session.shown().V);
         }
-        int w = 0, h = 0;
-        glfwGetFramebufferSize(window, &w, &h);
+        // Laid out in window coordinates, ImGui's; drawn into the framebuffer, larger on a high-DPI screen.
+        int w = 0, h = 0, fw = 0, fh = 0;
+        glfwGetWindowSize(window, &w, &h);
+        glfwGetFramebufferSize(window, &fw, &fh);
         const float half = (static_cast<float>(w) - kPanel) / (state.reference ? 2.0f : 1.0f);
         const Placement ref_at = fit(ref_box, kPanel, 0, half, static_cast<float>(h));
-        const Placement target_at = fit(target_box, kPanel + (state.reference ? half : 0), 0, half, static_cast<float>(h));
+        const Placement target_at =
+            fit(target_box, kPanel + (state.reference ? half : 0), 0, half, static_cast<float>(h));
         renderer.place(ref_mesh, state.reference ? ref_at.scale : glm::vec2(0), ref_at.offset);
         renderer.place(target_mesh, target_at.scale, target_at.offset);
         const SceneOverlay overlay = scene_overlay(session, state, ref_at, target_at);
@@ -154,13 +165,13 @@ int main(int argc, char** argv) {
           marks->AddText(ImVec2(n.at.x + 5, n.at.y - 16), label_colour(n.label), text);
         }
         ImGui::Render();
-        renderer.draw(w, h, state.wireframe);
+        renderer.draw(fw, fh, {w, h}, state.wireframe);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         // The panel sizes itself on its first frame: the picture is taken on the second.
         if (!screenshot.empty() && ++shots == 2) {
-          cv::Mat pixels(h, w, CV_8UC4);
+          cv::Mat pixels(fh, fw, CV_8UC4);
           glPixelStorei(GL_PACK_ALIGNMENT, 1);
-          glReadPixels(0, 0, w, h, GL_BGRA, GL_UNSIGNED_BYTE, pixels.data);
+          glReadPixels(0, 0, fw, fh, GL_BGRA, GL_UNSIGNED_BYTE, pixels.data);
           cv::flip(pixels, pixels, 0); // OpenGL's rows run bottom up
           write_image(pixels, screenshot);
           std::cerr << "wrote " << screenshot << " (frame " << state.frame << ")\n";

@@ -155,11 +155,11 @@ void Renderer::set_lines(const std::vector<LineVertex>& lines) {
   line_count_ = n;
 }
 
-void Renderer::draw(int width, int height, bool wireframe) const {
+void Renderer::draw(int width, int height, glm::vec2 window, bool wireframe) const {
   glViewport(0, 0, width, height);
   glClearColor(1, 1, 1, 1);
   glClear(GL_COLOR_BUFFER_BIT);
-  const glm::mat4 screen = glm::ortho(0.0f, static_cast<float>(width), static_cast<float>(height), 0.0f);
+  const glm::mat4 screen = glm::ortho(0.0f, window.x, window.y, 0.0f);
   glUseProgram(mesh_program_);
   glUniformMatrix4fv(glGetUniformLocation(mesh_program_, "u_screen"), 1, GL_FALSE, glm::value_ptr(screen));
   glUniform1i(glGetUniformLocation(mesh_program_, "u_picture"), 0);

@@ -35,8 +35,9 @@ public:
   // Line segments, two vertices each, replacing the last set.
   void set_lines(const std::vector<LineVertex>& lines);
 
-  // Clears to white and draws every mesh (with its wireframe when asked), then the lines.
-  void draw(int width, int height, bool wireframe) const;
+  // Clears to white and draws every mesh (with its wireframe when asked), then the lines, into a framebuffer
+  // of `width` by `height` pixels showing `screen` (the window's size, in the units of place() and the lines).
+  void draw(int width, int height, glm::vec2 screen, bool wireframe) const;
 
 private:
   struct MeshBuffers {

@@ -10,10 +10,12 @@
 
 namespace retarget2d::viewer {
 
-Session::Session(const std::string& reference, const std::string& target, int triangles) {
+Session::Session(const std::string& reference, const std::string& target, int triangles,
+                 const std::string& reference_image) {
   Sequence sequence = read_sequence(reference);
-  const std::string picture = (std::filesystem::path(reference) / "image.png").string();
-  if (std::filesystem::exists(picture)) {
+  const std::string picture =
+      reference_image.empty() ? (std::filesystem::path(reference) / "image.png").string() : reference_image;
+  if (!reference_image.empty() || std::filesystem::exists(picture)) {
     reference_texture_ = read_image(picture).bgra;
   } else { // a sequence without its drawing (Sumner's): the base pose's silhouette, light grey
     cv::Mat mask = mesh_mask(sequence.base);

@@ -34,9 +34,11 @@ struct ViewState {
 class Session {
 public:
   // Reads the reference SEQUENCE folder and the target IMAGE, meshes the target into about `triangles`
-  // triangles and builds the retargeter (the match, the factorised solver). Throws InputError naming the
+  // triangles and builds the retargeter (the match, the factorised solver). The reference is textured with
+  // `reference_image`, else its folder's image.png, else drawn as its silhouette. Throws InputError naming the
   // file at fault.
-  Session(const std::string& reference, const std::string& target, int triangles = 2000);
+  Session(const std::string& reference, const std::string& target, int triangles = 2000,
+          const std::string& reference_image = "");
 
   // Applies what the panels changed (the matcher or its weights: a re-match; beta: the right-hand side; foot
   // placement: one refactorisation), then solves state.frame if it or anything else changed. Returns whether

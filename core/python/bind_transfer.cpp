@@ -87,8 +87,9 @@ void bind_transfer(py::module_& m) {
            py::arg("matcher"), "default or paper: re-matches (the weights pick the paper matcher's pairs)")
       .def("set_beta", [](Transfer2D& t, const py::object& beta) { t.retargeter->set_beta(beta_of(beta)); },
            py::arg("beta"), "a new cross-bone scale: only each frame's right-hand side changes")
-      .def("set_transfer", [](Transfer2D& t, const std::string& name) { t.retargeter->set_transfer(transfer_of(name)); },
-           py::arg("transfer"), "rotations or feet (foot placement refactorises once)")
+      .def(
+          "set_transfer", [](Transfer2D& t, const std::string& name) { t.retargeter->set_transfer(transfer_of(name)); },
+          py::arg("transfer"), "rotations or feet (foot placement refactorises once)")
       .def_property_readonly("faces", [](const Transfer2D& t) {
         Eigen::MatrixX2d V;
         Eigen::MatrixX3i F;

@@ -109,4 +109,10 @@ TEST(ViewerSession, BadInputNamesTheFile) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/camel.png"), std::string::npos) << e.what();
   }
+  try {
+    Session s(kData + "motions/horse-gallop", kData + "characters/camel/image.png", 2000, "/nonexistent/horse.png");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/horse.png"), std::string::npos) << e.what();
+  }
 }

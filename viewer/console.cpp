@@ -63,6 +63,17 @@ PYBIND11_EMBEDDED_MODULE(retarget2d_viewer, m) {
       .def_property(
           "feet", [](const View& v) { return v.state->feet; },
           [](View& v, bool f) { v.state->feet = f, v.state->transfer_dirty = true; }, "foot placement")
+      .def_property(
+          "zoom", [](const View& v) { return v.state->zoom; },
+          [](View& v, float z) {
+            if (!(z > 0 && z < 1e3f)) throw py::value_error("zoom " + std::to_string(z) + ": must be positive");
+            v.state->zoom = z;
+          },
+          "1 fits both characters; about the middle of each one's half of the screen")
+      .def_property(
+          "pan", [](const View& v) { return py::make_tuple(v.state->pan_x, v.state->pan_y); },
+          [](View& v, std::pair<float, float> p) { v.state->pan_x = p.first, v.state->pan_y = p.second; },
+          "(x, y) screen pixels")
       .def_property_readonly(
           "vertices", [](const View& v) { return v.session->shown().V; }, "the shown frame's target vertices")
       .def_property_readonly(
@@ -79,14 +90,14 @@ PYBIND11_EMBEDDED_MODULE(retarget2d_viewer, m) {
 namespace retarget2d::viewer {
 
 Console::Console(const std::string& module_dir) {
-  static py::scoped_interpreter interpreter;
+  if (!Py_IsInitialized()) py::initialize_interpreter();
   py::module_::import("sys").attr("path").attr("insert")(0, module_dir);
   py::exec("import retarget2d_viewer, io, sys, traceback", py::globals());
   log_.push_back("Python " + py::module_::import("platform").attr("python_version")().cast<std::string>() +
                  ": `view` is the viewer (see dir(view)); import retarget2d for the module");
 }
 
-void Console::run(const std::string& line, ViewState& state, const Session& session) {
+bool Console::run(const std::string& line, ViewState& state, const Session& session) {
   log_.push_back(">>> " + line);
   // One `view` for the process, as there is one interpreter: a line may keep it (`v = view`) for the next.
   static View view;
@@ -97,9 +108,11 @@ void Console::run(const std::string& line, ViewState& state, const Session& sess
   py::module_ sys = py::module_::import("sys");
   const py::object saved_out = sys.attr("stdout"), saved_err = sys.attr("stderr");
   sys.attr("stdout") = out, sys.attr("stderr") = out;
+  bool ok = false;
   try { // compiled as Python's own prompt compiles a line: an expression statement echoes its value
     const py::module_ builtins = py::module_::import("builtins");
     builtins.attr("exec")(builtins.attr("compile")(line, "<console>", "single"), scope);
+    ok = true;
   } catch (const py::error_already_set& e) {
     py::print(std::string(e.what()).substr(0, std::string(e.what()).find('\n')), "file"_a = out);
   } catch (const std::exception& e) {
@@ -108,6 +121,7 @@ void Console::run(const std::string& line, ViewState& state, const Session& sess
   sys.attr("stdout") = saved_out, sys.attr("stderr") = saved_err;
   std::istringstream text(out.attr("getvalue")().cast<std::string>());
   for (std::string l; std::getline(text, l);) log_.push_back(l);
+  return ok;
 }
 
 } // namespace retarget2d::viewer

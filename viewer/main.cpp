@@ -17,8 +17,10 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 
 namespace {
@@ -28,12 +30,13 @@ using namespace retarget2d::viewer;
 
 constexpr float kPanel = 350; // screen pixels kept free for the panel on the left
 
-// A character's box (its pixels) fitted into a screen box, centred, with a margin.
-Placement fit(const Eigen::Vector4d& box, float x0, float y0, float w, float h) {
+// A character's box (its pixels) fitted into a screen box, centred, with a margin; then the view's zoom
+// about the screen box's middle and its pan.
+Placement fit(const Eigen::Vector4d& box, float x0, float y0, float w, float h, const ViewState& view) {
   const double bw = std::max(box(2) - box(0), 1.0), bh = std::max(box(3) - box(1), 1.0);
-  const auto s = static_cast<float>(0.9 * std::min(w / bw, h / bh));
+  const auto s = static_cast<float>(0.9 * std::min(w / bw, h / bh)) * view.zoom;
   const glm::vec2 centre((box(0) + box(2)) / 2, (box(1) + box(3)) / 2);
-  return {{s, s}, glm::vec2(x0 + w / 2, y0 + h / 2) - centre * s};
+  return {{s, s}, glm::vec2(x0 + w / 2 + view.pan_x, y0 + h / 2 + view.pan_y) - centre * s};
 }
 
 // x0 y0 x1 y1 of the given positions, grown by `grow` of its size on every side.
@@ -69,7 +72,7 @@ int main(int argc, char** argv) {
   app.add_option("--screenshot", screenshot, "render that frame to this PNG and exit");
   std::vector<std::string> lines;
   app.add_option("--python", lines, "a line for the console to run first, e.g. \"view.beta = 1.5\" (repeatable)");
-  app.add_option("--width", width, "window width")->default_val(width)->check(CLI::Range(320, 8192));
+  app.add_option("--width", width, "window width")->default_val(width)->check(CLI::Range(640, 8192));
   app.add_option("--height", height, "window height")->default_val(height)->check(CLI::Range(240, 8192));
   try {
     app.parse(argc, argv);
@@ -80,12 +83,21 @@ int main(int argc, char** argv) {
   try {
     // Everything the input can get wrong is found before a window opens.
     Session session(reference, target, triangles, reference_image);
-    ViewState state;
+    ViewState state = session.view_state();
     state.frame = frame;
     if (frame >= session.retargeter().frames())
       throw InputError(reference + ": has " + std::to_string(session.retargeter().frames()) + " frames, not " +
                        std::to_string(frame + 1));
     state.playing = screenshot.empty();
+    if (!screenshot.empty()) {
+      const std::filesystem::path parent = std::filesystem::absolute(screenshot).parent_path();
+      if (!std::filesystem::is_directory(parent)) throw InputError(screenshot + ": its folder does not exist");
+      if (!cv::haveImageWriter(screenshot)) throw InputError(screenshot + ": not an image format (.png, .jpg)");
+    }
+    session.update(state); // the first frame, for the lines below to read
+    Console console(RETARGET2D_PYTHON_DIR);
+    for (const std::string& line : lines)
+      if (!console.run(line, state, session)) throw InputError("--python " + line + ": " + console.log().back());
 
     if (!glfwInit()) {
       std::cerr << "retarget2d-viewer: no display to open a window on (retarget2d run does the same job headless)\n";
@@ -109,8 +121,6 @@ int main(int argc, char** argv) {
     ImGui::StyleColorsLight();
     ImGui_ImplGlfw_InitForOpenGL(window, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
-    Console console(RETARGET2D_PYTHON_DIR);
-    for (const std::string& line : lines) console.run(line, state, session);
     { // the GL objects go before the context
       Renderer renderer(RETARGET2D_SHADER_DIR);
       const Retargeter& rt = session.retargeter();
@@ -121,11 +131,23 @@ int main(int argc, char** argv) {
       const int ref_mesh = renderer.add_mesh(RV, RF, {}, session.reference_texture());
       const int target_mesh = renderer.add_mesh(TV, TF, rt.face_order(), session.target_texture());
       const Eigen::Vector4d ref_box = box(rt.reference().frames, 0.05), target_box = box({TV}, 0.25);
+      const auto show = [&] { // the solved frame's positions
+        renderer.set_positions(ref_mesh, rt.reference().frames[static_cast<size_t>(session.shown_frame())]);
+        renderer.set_positions(target_mesh, session.shown().V);
+      };
+      show();
 
       double last = glfwGetTime();
       int shots = 0;
       while (!glfwWindowShouldClose(window)) {
         glfwPollEvents();
+        int w = 0, h = 0, fw = 0, fh = 0;
+        glfwGetWindowSize(window, &w, &h);
+        glfwGetFramebufferSize(window, &fw, &fh);
+        if (fw == 0 || fh == 0) { // minimised: nothing to draw into
+          glfwWaitEvents();
+          continue;
+        }
         const double now = glfwGetTime();
         if (state.playing && now - last >= 1.0 / state.fps) {
           state.frame = (state.frame + 1) % rt.frames();
@@ -136,25 +158,19 @@ int main(int argc, char** argv) {
         ImGui::NewFrame();
         const RetargetFrame& shown = session.shown();
         draw_panels(state, {rt.frames(), shown.solve_ms, shown.flipped, static_cast<int>(rt.match().pairs.size()),
-                            rt.match().confidence, &console.log()});
+                            rt.match().confidence, session.message(), &console.log()});
         // The work, once, after the UI: the console's line first (it edits the state as the panels do).
         if (state.command_dirty) {
           console.run(state.command.data(), state, session);
           state.command.fill('\0'), state.command_dirty = false;
         }
-        if (session.update(state)) {
-          renderer.set_positions(ref_mesh, rt.reference().frames[static_cast<size_t>(state.frame)]);
-          renderer.set_positions(target_mesh, session.shown().V);
-        }
+        if (session.update(state)) show();
         // Laid out in window coordinates, ImGui's; drawn into the framebuffer, larger on a high-DPI screen.
-        int w = 0, h = 0, fw = 0, fh = 0;
-        glfwGetWindowSize(window, &w, &h);
-        glfwGetFramebufferSize(window, &fw, &fh);
-        const float half = (static_cast<float>(w) - kPanel) / (state.reference ? 2.0f : 1.0f);
-        const Placement ref_at = fit(ref_box, kPanel, 0, half, static_cast<float>(h));
+        const float half = std::max(static_cast<float>(w) - kPanel, 1.0f) / (state.reference ? 2.0f : 1.0f);
+        const Placement ref_at = fit(ref_box, kPanel, 0, half, static_cast<float>(h), state);
         const Placement target_at =
-            fit(target_box, kPanel + (state.reference ? half : 0), 0, half, static_cast<float>(h));
-        renderer.place(ref_mesh, state.reference ? ref_at.scale : glm::vec2(0), ref_at.offset);
+            fit(target_box, kPanel + (state.reference ? half : 0), 0, half, static_cast<float>(h), state);
+        renderer.place(ref_mesh, ref_at.scale, ref_at.offset, state.reference);
         renderer.place(target_mesh, target_at.scale, target_at.offset);
         const SceneOverlay overlay = scene_overlay(session, state, ref_at, target_at);
         renderer.set_lines(overlay.lines);

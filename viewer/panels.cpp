@@ -2,12 +2,21 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace retarget2d::viewer {
 namespace {
 
-// Space plays or pauses, the arrow keys step a frame (pausing), whichever panel has the focus.
-void keys(ViewState& s, const PanelInfo& info) {
-  if (ImGui::GetIO().WantTextInput) return;
+// Space plays or pauses, the arrow keys step a frame (pausing), whichever panel has the focus; over the
+// characters, the wheel zooms and a drag pans.
+void input(ViewState& s, const PanelInfo& info) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (!io.WantCaptureMouse) {
+    if (io.MouseWheel != 0) s.zoom = std::clamp(s.zoom * std::pow(1.15f, io.MouseWheel), 0.25f, 16.0f);
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0)) s.pan_x += io.MouseDelta.x, s.pan_y += io.MouseDelta.y;
+  }
+  if (io.WantTextInput) return;
   if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false)) s.playing = !s.playing;
   const int step = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))  ? 1
                    : ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow)) ? -1
@@ -42,7 +51,7 @@ void matching(ViewState& s) {
 void transfer(ViewState& s) {
   const char* kinds[] = {"one", "alpha", "number"};
   s.beta_dirty |= ImGui::Combo("beta", &s.beta, kinds, 3);
-  if (s.beta == 2) s.beta_dirty |= ImGui::SliderFloat("beta value", &s.beta_value, 0.25f, 4, "%.2f");
+  if (s.beta == Beta::Number) s.beta_dirty |= ImGui::SliderFloat("beta value", &s.beta_value, 0.25f, 4, "%.2f");
   s.transfer_dirty |= ImGui::Checkbox("foot placement", &s.feet);
 }
 
@@ -54,6 +63,8 @@ void display(ViewState& s) {
   ImGui::SameLine();
   ImGui::Checkbox("A/C/E labels", &s.labels);
   ImGui::Checkbox("correspondences", &s.matches);
+  ImGui::SameLine();
+  if (ImGui::Button("reset view")) s.zoom = 1, s.pan_x = s.pan_y = 0;
 }
 
 void console(ViewState& s, const std::vector<std::string>& log) {
@@ -79,7 +90,7 @@ void console(ViewState& s, const std::vector<std::string>& log) {
 void draw_panels(ViewState& state, const PanelInfo& info) {
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
-  keys(state, info);
+  input(state, info);
   ImGui::Begin("retarget2d");
   ImGui::PushItemWidth(-150); // room for the labels
   if (ImGui::CollapsingHeader("Timeline", ImGuiTreeNodeFlags_DefaultOpen)) timeline(state, info);
@@ -89,6 +100,11 @@ void draw_panels(ViewState& state, const PanelInfo& info) {
   ImGui::Separator();
   ImGui::Text("%d node pairs, confidence %.2f", info.pairs, info.confidence);
   ImGui::Text("frame solved in %.1f ms, %d turned triangles", info.solve_ms, info.flipped);
+  if (!info.message.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.75f, 0.1f, 0.1f, 1));
+    ImGui::TextWrapped("%s", info.message.c_str());
+    ImGui::PopStyleColor();
+  }
   ImGui::PopItemWidth();
   ImGui::End();
   if (info.console) console(state, *info.console);

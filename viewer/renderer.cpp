@@ -31,35 +31,58 @@ GLuint compile(GLenum kind, const std::string& path) {
   const GLuint shader = glCreateShader(kind);
   glShaderSource(shader, 1, &s, nullptr);
   glCompileShader(shader);
-  check(shader, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, path);
+  try {
+    check(shader, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, path);
+  } catch (...) {
+    glDeleteShader(shader);
+    throw;
+  }
   return shader;
 }
 
 GLuint program(const std::string& dir, const std::string& name) {
   const GLuint vs = compile(GL_VERTEX_SHADER, dir + "/" + name + ".vert");
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, dir + "/" + name + ".frag");
+  GLuint fs = 0;
+  try {
+    fs = compile(GL_FRAGMENT_SHADER, dir + "/" + name + ".frag");
+  } catch (...) {
+    glDeleteShader(vs);
+    throw;
+  }
   const GLuint p = glCreateProgram();
   glAttachShader(p, vs);
   glAttachShader(p, fs);
   glLinkProgram(p);
   glDeleteShader(vs);
   glDeleteShader(fs);
-  check(p, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, dir + "/" + name);
+  try {
+    check(p, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, dir + "/" + name);
+  } catch (...) {
+    glDeleteProgram(p);
+    throw;
+  }
   return p;
 }
 
 std::vector<float> floats(const Eigen::MatrixX2d& V) {
   std::vector<float> out(static_cast<size_t>(2 * V.rows()));
-  for (Eigen::Index i = 0; i < V.rows(); ++i)
-    out[static_cast<size_t>(2 * i)] = static_cast<float>(V(i, 0)),
-                             out[static_cast<size_t>(2 * i + 1)] = static_cast<float>(V(i, 1));
+  Eigen::Map<Eigen::Matrix<float, Eigen::Dynamic, 2, Eigen::RowMajor>>(out.data(), V.rows(), 2) = V.cast<float>();
   return out;
 }
 
 } // namespace
 
-Renderer::Renderer(const std::string& shader_dir)
-    : mesh_program_(program(shader_dir, "mesh")), line_program_(program(shader_dir, "lines")) {
+Renderer::Renderer(const std::string& shader_dir) : mesh_program_(program(shader_dir, "mesh")) {
+  try {
+    line_program_ = program(shader_dir, "lines");
+  } catch (...) { // the destructor does not run for a constructor that throws
+    glDeleteProgram(mesh_program_);
+    throw;
+  }
+  const auto at = [this](const char* name) { return glGetUniformLocation(mesh_program_, name); };
+  mesh_uniforms_ = {at("u_screen"), at("u_picture"), at("u_colour"), at("u_scale"),
+                    at("u_offset"), at("u_size"),    at("u_wire")};
+  line_screen_ = glGetUniformLocation(line_program_, "u_screen");
   glGenVertexArrays(1, &line_vao_);
   glGenBuffers(1, &line_buffer_);
   glBindVertexArray(line_vao_);
@@ -138,9 +161,9 @@ void Renderer::set_positions(int mesh, const Eigen::MatrixX2d& V) {
   glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(p.size() * sizeof(float)), p.data());
 }
 
-void Renderer::place(int mesh, glm::vec2 scale, glm::vec2 offset) {
+void Renderer::place(int mesh, glm::vec2 scale, glm::vec2 offset, bool visible) {
   MeshBuffers& m = meshes_.at(static_cast<size_t>(mesh));
-  m.scale = scale, m.offset = offset;
+  m.scale = scale, m.offset = offset, m.visible = visible;
 }
 
 void Renderer::set_lines(const std::vector<LineVertex>& lines) {
@@ -155,36 +178,39 @@ void Renderer::set_lines(const std::vector<LineVertex>& lines) {
   line_count_ = n;
 }
 
-void Renderer::draw(int width, int height, glm::vec2 window, bool wireframe) const {
+void Renderer::draw(int width, int height, glm::vec2 screen, bool wireframe) const {
   glViewport(0, 0, width, height);
   glClearColor(1, 1, 1, 1);
   glClear(GL_COLOR_BUFFER_BIT);
-  const glm::mat4 screen = glm::ortho(0.0f, window.x, window.y, 0.0f);
+  const glm::mat4 to_clip = glm::ortho(0.0f, screen.x, screen.y, 0.0f);
+  const MeshUniforms& u = mesh_uniforms_;
   glUseProgram(mesh_program_);
-  glUniformMatrix4fv(glGetUniformLocation(mesh_program_, "u_screen"), 1, GL_FALSE, glm::value_ptr(screen));
-  glUniform1i(glGetUniformLocation(mesh_program_, "u_picture"), 0);
-  glUniform4f(glGetUniformLocation(mesh_program_, "u_colour"), 0.2f, 0.2f, 0.2f, 0.35f);
+  glUniformMatrix4fv(u.screen, 1, GL_FALSE, glm::value_ptr(to_clip));
+  glUniform1i(u.picture, 0);
+  glUniform4f(u.colour, 0.2f, 0.2f, 0.2f, 0.35f);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   for (const auto& m : meshes_) {
-    glUniform2f(glGetUniformLocation(mesh_program_, "u_scale"), m.scale.x, m.scale.y);
-    glUniform2f(glGetUniformLocation(mesh_program_, "u_offset"), m.offset.x, m.offset.y);
-    glUniform2f(glGetUniformLocation(mesh_program_, "u_size"), m.size.x, m.size.y);
+    if (!m.visible) continue;
+    glUniform2f(u.scale, m.scale.x, m.scale.y);
+    glUniform2f(u.offset, m.offset.x, m.offset.y);
+    glUniform2f(u.size, m.size.x, m.size.y);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, m.texture);
     glBindVertexArray(m.vao);
-    glUniform1i(glGetUniformLocation(mesh_program_, "u_wire"), 0);
+    glUniform1i(u.wire, 0);
     glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
     if (wireframe) {
       glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-      glUniform1i(glGetUniformLocation(mesh_program_, "u_wire"), 1);
+      glUniform1i(u.wire, 1);
       glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
       glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     }
   }
   glUseProgram(line_program_);
-  glUniformMatrix4fv(glGetUniformLocation(line_program_, "u_screen"), 1, GL_FALSE, glm::value_ptr(screen));
+  glUniformMatrix4fv(line_screen_, 1, GL_FALSE, glm::value_ptr(to_clip));
   glBindVertexArray(line_vao_);
+  // Wide lines are a compatibility feature: a core context may draw them 1 pixel wide, still readable.
   glLineWidth(2.0f);
   glDrawArrays(GL_LINES, 0, line_count_);
   glBindVertexArray(0);

@@ -30,8 +30,8 @@ public:
                const cv::Mat& picture);
   // Per frame: V  #V by 2 positions, uploaded into the existing buffer.
   void set_positions(int mesh, const Eigen::MatrixX2d& V);
-  // Where mesh `mesh` goes on the screen: its pixel p at p * scale + offset.
-  void place(int mesh, glm::vec2 scale, glm::vec2 offset);
+  // Where mesh `mesh` goes on the screen: its pixel p at p * scale + offset; drawn only when visible.
+  void place(int mesh, glm::vec2 scale, glm::vec2 offset, bool visible = true);
   // Line segments, two vertices each, replacing the last set.
   void set_lines(const std::vector<LineVertex>& lines);
 
@@ -44,9 +44,14 @@ private:
     GLuint vao = 0, positions = 0, rest = 0, indices = 0, texture = 0;
     GLsizei count = 0, vertices = 0;
     glm::vec2 size{1, 1}, scale{1, 1}, offset{0, 0};
+    bool visible = true;
   };
   std::vector<MeshBuffers> meshes_;
   GLuint mesh_program_ = 0, line_program_ = 0, line_vao_ = 0, line_buffer_ = 0;
+  struct MeshUniforms {
+    GLint screen = -1, picture = -1, colour = -1, scale = -1, offset = -1, size = -1, wire = -1;
+  } mesh_uniforms_; // looked up once, after linking
+  GLint line_screen_ = -1;
   GLsizei line_count_ = 0, line_capacity_ = 0;
 };
 

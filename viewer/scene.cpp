@@ -29,9 +29,9 @@ std::map<int, glm::vec2> place_nodes(const Skeleton& s, const Eigen::MatrixX2d& 
 SceneOverlay scene_overlay(const Session& session, const ViewState& state, const Placement& reference,
                            const Placement& target) {
   SceneOverlay out;
-  if (!state.skeletons && !state.labels && !state.matches) return out;
+  if (session.shown_frame() < 0 || (!state.skeletons && !state.labels && !state.matches)) return out;
   const Retargeter& rt = session.retargeter();
-  const auto t = static_cast<size_t>(std::max(session.shown_frame(), 0));
+  const auto t = static_cast<size_t>(session.shown_frame());
   const std::map<int, glm::vec2> to =
       place_nodes(rt.transfer_skeleton(), session.shown().nodes, target, state.skeletons, out);
   if (state.reference) {

@@ -31,8 +31,8 @@ struct SceneOverlay {
   std::vector<NodeMark> nodes;
 };
 
-// The overlay of the session's shown frame: the reference (at `reference`, left out when `show_reference`
-// is off, with its correspondences) and the target (at `target`).
+// The overlay of the session's shown frame (empty before the first solve): the reference (at `reference`,
+// left out when state.reference is off, with its correspondences) and the target (at `target`).
 SceneOverlay scene_overlay(const Session& session, const ViewState& state, const Placement& reference,
                            const Placement& target);
 

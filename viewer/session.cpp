@@ -1,5 +1,6 @@
 #include "session.h"
 
+#include "retarget2d/error.h"
 #include "retarget2d/image/read_image.h"
 #include "retarget2d/mesh/mesh_mask.h"
 #include "retarget2d/transfer/character_retargeter.h"
@@ -18,7 +19,12 @@ Session::Session(const std::string& reference, const std::string& target, int tr
   if (!reference_image.empty() || std::filesystem::exists(picture)) {
     reference_texture_ = read_image(picture).bgra;
   } else { // a sequence without its drawing (Sumner's): the base pose's silhouette, light grey
-    cv::Mat mask = mesh_mask(sequence.base);
+    cv::Mat mask;
+    try {
+      mask = mesh_mask(sequence.base);
+    } catch (const InputError& e) {
+      rethrow_with_file(reference, e);
+    }
     reference_texture_ = cv::Mat(mask.size(), CV_8UC4, cv::Scalar(200, 200, 200, 255));
     reference_texture_.setTo(cv::Scalar(0, 0, 0, 0), mask == 0);
   }
@@ -27,12 +33,30 @@ Session::Session(const std::string& reference, const std::string& target, int tr
   rt_ = character_retargeter(std::move(sequence), std::move(character), RetargetOptions{}, reference, target);
 }
 
+static_assert(Beta::One == 0 && Beta::Alpha == 1 && Beta::Number == 2, "the panel's beta combo lists them so");
+
+ViewState Session::view_state() const {
+  const RetargetOptions& o = rt_->options();
+  ViewState s;
+  s.paper = o.matcher == "paper";
+  s.eta = static_cast<float>(o.match.eta), s.gamma = static_cast<float>(o.match.gamma);
+  s.beta = o.beta.kind, s.beta_value = static_cast<float>(o.beta.value);
+  s.feet = o.transfer == Transfer::Feet;
+  return s;
+}
+
 bool Session::update(ViewState& state) {
   bool changed = false;
   if (state.match_dirty) {
-    if ((rt_->options().matcher == "paper") != state.paper) rt_->set_matcher(state.paper ? "paper" : "default");
-    rt_->set_weights(state.eta, state.gamma);
-    state.match_dirty = false, changed = true;
+    state.match_dirty = false;
+    try {
+      rt_->set_matching(state.eta, state.gamma, state.paper ? "paper" : "default");
+      message_.clear(), changed = true;
+    } catch (const InputError& e) {
+      message_ = std::string(e.what()) + "; the previous match is kept";
+      const ViewState kept = view_state();
+      state.paper = kept.paper, state.eta = kept.eta, state.gamma = kept.gamma;
+    }
   }
   if (state.beta_dirty) {
     rt_->set_beta({static_cast<Beta::Kind>(state.beta), state.beta_value});

@@ -12,18 +12,20 @@
 
 namespace retarget2d::viewer {
 
-// What the panels edit.
+// What the panels edit. Session::view_state() starts it from the retargeter's options.
 struct ViewState {
-  int frame = 0;     // reference frame shown, 0-based
+  int frame = 0;      // reference frame shown, 0-based
   bool playing = true;
-  float fps = 12;    // playback rate
+  float fps = 12;     // playback rate
   bool paper = false; // the paper's matcher (the weights pick its pairs) instead of the default one
   float eta = 0.5f;   // matching weights (the paper's step 1 and step 2 cues)
   float gamma = 0.5f;
-  int beta = 0;      // Beta::Kind: one, alpha, a number
+  int beta = Beta::One; // a Beta::Kind, as an int for the combo box
   float beta_value = 1;
   bool feet = false; // foot placement instead of the rotation copy
   bool reference = true, skeletons = true, labels = true, matches = true, wireframe = false;
+  float zoom = 1;           // about the middle of each character's half of the screen
+  float pan_x = 0, pan_y = 0; // screen pixels, both characters alike
   std::array<char, 512> command{}; // the console's input line
   bool command_dirty = false;      // it was entered: the console runs it after the UI
   // Raised by the panels, cleared by Session::update.
@@ -40,10 +42,16 @@ public:
   Session(const std::string& reference, const std::string& target, int triangles = 2000,
           const std::string& reference_image = "");
 
+  // The state showing the session as built: its matcher, weights, beta and transfer, frame 0.
+  ViewState view_state() const;
+
   // Applies what the panels changed (the matcher or its weights: a re-match; beta: the right-hand side; foot
   // placement: one refactorisation), then solves state.frame if it or anything else changed. Returns whether
-  // it solved.
+  // it solved. A re-match the retargeter refuses (too few node pairs) puts the state's matcher and weights
+  // back and leaves its reason in message().
   bool update(ViewState& state);
+  // Why the last change was refused; empty when it was not.
+  const std::string& message() const { return message_; }
 
   const Retargeter& retargeter() const { return *rt_; }
   const RetargetFrame& shown() const { return shown_; }
@@ -57,6 +65,7 @@ private:
   cv::Mat reference_texture_, target_texture_;
   RetargetFrame shown_;
   int shown_frame_ = -1;
+  std::string message_;
 };
 
 } // namespace retarget2d::viewer

@@ -33,7 +33,7 @@ int run_command(const RunArgs& args) {
   options.matcher = args.matcher;
   options.match.eta = args.eta, options.match.gamma = args.gamma;
   RunExport exports = run_export_formats(args.formats, "--formats");
-  options.transfer = args.transfer == "feet" ? Transfer::Feet : Transfer::Rotations;
+  options.transfer = transfer_from_string(args.transfer, "--transfer");
   if (isatty(fileno(stderr)))
     exports.progress = [](const char* stage, int done, int total) {
       const int width = 30, filled = width * done / std::max(total, 1);

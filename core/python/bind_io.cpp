@@ -4,30 +4,11 @@
 #include "retarget2d/error.h"
 #include "retarget2d/image/read_image.h"
 #include "retarget2d/io/skeleton_json.h"
-#include "retarget2d/mesh/mesh.h"
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
 namespace retarget2d::python {
-namespace {
-
-Eigen::MatrixX2d vertices(const Mesh& mesh) {
-  Eigen::MatrixX2d V;
-  Eigen::MatrixX3i F;
-  mesh_to_matrices(mesh, V, F);
-  return V;
-}
-
-Eigen::MatrixX3i faces(const Mesh& mesh) {
-  Eigen::MatrixX2d V;
-  Eigen::MatrixX3i F;
-  mesh_to_matrices(mesh, V, F);
-  return F;
-}
-
-} // namespace
-
 void bind_io(py::module_& m) {
   // Bad input (a file, a value): the message names it, as on the command line.
   py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
@@ -56,12 +37,13 @@ void bind_io(py::module_& m) {
 
   py::class_<ReferenceSequence>(m, "Sequence", "a reference motion: a base pose and its frames, one face list")
       .def_readonly("path", &ReferenceSequence::path)
-      .def_property_readonly("vertices", [](const ReferenceSequence& s) { return vertices(s.sequence.base); },
+      .def_property_readonly("vertices", [](const ReferenceSequence& s) { return matrices(s.sequence.base).V; },
                              "#V by 2 base pose positions")
-      .def_property_readonly("faces", [](const ReferenceSequence& s) { return faces(s.sequence.base); },
+      .def_property_readonly("faces", [](const ReferenceSequence& s) { return matrices(s.sequence.base).F; },
                              "#F by 3 vertex indices")
-      .def_property_readonly("frames", [](const ReferenceSequence& s) { return s.sequence.frames; },
-                             "per frame, #V by 2 positions")
+      .def_property_readonly(
+          "frames", [](const ReferenceSequence& s) -> const auto& { return s.sequence.frames; },
+          py::return_value_policy::reference_internal, "per frame, #V by 2 positions (read-only views)")
       .def_property_readonly("frame_files", [](const ReferenceSequence& s) { return s.sequence.frame_files; })
       .def("__len__", [](const ReferenceSequence& s) { return s.sequence.frames.size(); });
   m.def(
@@ -70,9 +52,9 @@ void bind_io(py::module_& m) {
 
   py::class_<TargetDrawing>(m, "Target", "a target drawing: its quality mesh and its skeleton")
       .def_readonly("path", &TargetDrawing::path)
-      .def_property_readonly("vertices", [](const TargetDrawing& t) { return vertices(t.character.mesh.mesh); },
+      .def_property_readonly("vertices", [](const TargetDrawing& t) { return matrices(t.character.mesh.mesh).V; },
                              "#V by 2 positions, the drawing's pixels")
-      .def_property_readonly("faces", [](const TargetDrawing& t) { return faces(t.character.mesh.mesh); },
+      .def_property_readonly("faces", [](const TargetDrawing& t) { return matrices(t.character.mesh.mesh).F; },
                              "#F by 3 vertex indices")
       .def_property_readonly("skeleton", [](const TargetDrawing& t) { return t.character.skeleton; })
       .def_property_readonly("size", [](const TargetDrawing& t) {

@@ -15,34 +15,22 @@ namespace {
 // Beta as Python spells it: "one", "alpha" or a positive number.
 Beta beta_of(const py::object& beta) { return beta_from_string(py::str(beta).cast<std::string>()); }
 
-Transfer transfer_of(const std::string& name) {
-  if (name == "rotations") return Transfer::Rotations;
-  if (name == "feet") return Transfer::Feet;
-  throw InputError("transfer " + name + ": must be rotations or feet");
-}
-
-RetargetFrame frame_of(const Transfer2D& t, int frame) {
-  if (frame < 0 || frame >= t.retargeter->frames())
-    throw py::index_error("frame " + std::to_string(frame) + " of " + std::to_string(t.retargeter->frames()));
-  py::gil_scoped_release unlocked; // a solve: other Python threads may run
-  return t.retargeter->frame(frame);
-}
-
 } // namespace
 
 void bind_transfer(py::module_& m) {
+  py::class_<PartBorder>(m, "Border", "where two near-rigid parts meet")
+      .def_property_readonly("parts", [](const PartBorder& b) { return py::make_tuple(b.a, b.b); })
+      .def_readonly("joint", &PartBorder::joint, "a joint (else a seam: parts sliding over each other)")
+      .def_readonly("point", &PartBorder::point, "the hinge, or the border's middle where it has none")
+      .def_readonly("turn", &PartBorder::turn, "degrees, one part against the other over the motion")
+      .def_readonly("length", &PartBorder::length)
+      .def_readonly("thickness", &PartBorder::thickness, "the shape's at the border's middle");
   py::class_<MotionJoints>(m, "Joints", "the reference's motion joints and its corrected skeleton")
       .def_readonly("parts", &MotionJoints::parts, "#F near-rigid part per face")
       .def_property_readonly("skeleton", [](const MotionJoints& j) { return j.corrected.skeleton; })
       .def_readonly("extracted", &MotionJoints::extracted, "the skeleton before the motion corrected it")
       .def_readonly("tracks", &MotionJoints::tracks, "per frame, #nodes by 2 (the skeleton's node order)")
-      .def_property_readonly("joints", [](const MotionJoints& j) {
-        py::list out;
-        for (const auto& b : j.borders)
-          if (b.joint) out.append(py::dict("parts"_a = py::make_tuple(b.a, b.b), "point"_a = b.point, "turn"_a = b.turn,
-                                           "length"_a = b.length, "thickness"_a = b.thickness));
-        return out;
-      }, "the borders between parts that are joints: their parts, hinge point, turn (degrees), length, thickness")
+      .def_readonly("borders", &MotionJoints::borders, "between parts: the joints and the seams")
       .def("to_json", &joints_to_json, "retarget2d.joints/1");
   m.def(
       "motion_joints",
@@ -66,12 +54,10 @@ void bind_transfer(py::module_& m) {
   py::class_<Transfer2D>(m, "Retargeter", "the reference's motion onto the target, built once, a frame at a time")
       .def(py::init([](const ReferenceSequence& reference, const TargetDrawing& target, double eta, double gamma,
                        const py::object& beta, const std::string& transfer, const std::string& matcher) {
-             if (matcher != "default" && matcher != "paper")
-               throw InputError("matcher " + matcher + ": must be default or paper");
              RetargetOptions options;
              options.match.eta = eta, options.match.gamma = gamma;
              options.beta = beta_of(beta);
-             options.transfer = transfer_of(transfer);
+             options.transfer = transfer_from_string(transfer);
              options.matcher = matcher;
              return Transfer2D{character_retargeter(reference.sequence, target.character, options, reference.path,
                                                     target.path),
@@ -80,7 +66,9 @@ void bind_transfer(py::module_& m) {
            py::arg("reference"), py::arg("target"), py::arg("eta") = 0.5, py::arg("gamma") = 0.5,
            py::arg("beta") = "one", py::arg("transfer") = "rotations", py::arg("matcher") = "default")
       .def("__len__", [](const Transfer2D& t) { return t.retargeter->frames(); })
-      .def("frame", &frame_of, py::arg("t"), "the target in reference frame t (0-based)")
+      .def(
+          "frame", [](const Transfer2D& t, int frame) { return t.retargeter->frame(frame); }, py::arg("t"),
+          "the target in reference frame t (0-based); IndexError past the motion")
       .def("set_weights", [](Transfer2D& t, double eta, double gamma) { t.retargeter->set_weights(eta, gamma); },
            py::arg("eta"), py::arg("gamma"), "new matching weights: re-matches; the factor is kept")
       .def("set_matcher", [](Transfer2D& t, const std::string& name) { t.retargeter->set_matcher(name); },
@@ -88,15 +76,13 @@ void bind_transfer(py::module_& m) {
       .def("set_beta", [](Transfer2D& t, const py::object& beta) { t.retargeter->set_beta(beta_of(beta)); },
            py::arg("beta"), "a new cross-bone scale: only each frame's right-hand side changes")
       .def(
-          "set_transfer", [](Transfer2D& t, const std::string& name) { t.retargeter->set_transfer(transfer_of(name)); },
+          "set_transfer", [](Transfer2D& t, const std::string& name) { t.retargeter->set_transfer(transfer_from_string(name)); },
           py::arg("transfer"), "rotations or feet (foot placement refactorises once)")
-      .def_property_readonly("faces", [](const Transfer2D& t) {
-        Eigen::MatrixX2d V;
-        Eigen::MatrixX3i F;
-        mesh_to_matrices(t.retargeter->target(), V, F);
-        return F;
-      }, "#F by 3 the target's faces")
-      .def_property_readonly("joints", [](const Transfer2D& t) { return t.retargeter->joints(); })
+      .def_property_readonly(
+          "faces", [](const Transfer2D& t) { return matrices(t.retargeter->target()).F; }, "#F by 3 the target's faces")
+      .def_property_readonly(
+          "joints", [](const Transfer2D& t) -> const MotionJoints& { return t.retargeter->joints(); },
+          py::return_value_policy::reference_internal)
       .def_property_readonly("target_skeleton", [](const Transfer2D& t) { return t.retargeter->transfer_skeleton(); },
                              "the skeleton Frame.nodes index")
       .def_property_readonly("pairs", [](const Transfer2D& t) {
@@ -112,11 +98,7 @@ void bind_transfer(py::module_& m) {
           [](const Transfer2D& t, const std::string& outdir, const std::string& formats) {
             RunExport e = run_export_formats(formats);
             e.flanks = t.flanks;
-            RunReport r;
-            {
-              py::gil_scoped_release unlocked; // the solves and the encoding; Python objects only after
-              r = write_run(*t.retargeter, t.texture, outdir, e);
-            }
+            const RunReport r = write_run(*t.retargeter, t.texture, outdir, e);
             return py::dict("frames"_a = r.frames, "flipped"_a = r.flipped, "solve_ms"_a = r.solve_ms);
           },
           py::arg("outdir"), py::arg("formats") = "obj,png,mp4",

@@ -46,6 +46,10 @@ class Examples(unittest.TestCase):
         self.assertTrue(all(int(row[2]) >= 3 for row in rows))
         self.assertEqual(float(rows[1][4]), 0.0)  # the middle setting against itself
         self.assertGreater(max(float(row[4]) for row in rows), 1.0)  # the weights move the paper's match
+        bad = run("sweep_weights.py", GALLOP, CAMEL, "three")
+        self.assertEqual(bad.returncode, 2)
+        self.assertIn("STEPS three", bad.stderr)
+        self.assertEqual(len(bad.stderr.splitlines()), 1)
 
 
 if __name__ == "__main__":

@@ -67,11 +67,12 @@ class Module(unittest.TestCase):
     def test_joints(self):
         j = retarget2d.motion_joints(self.gallop)
         self.assertEqual(j.parts.shape, (len(self.gallop.faces),))
-        self.assertGreaterEqual(len(j.joints), 8)  # knees, hocks, fetlocks, shoulders, hips at least
+        joints = [b for b in j.borders if b.joint]
+        self.assertGreaterEqual(len(joints), 8)  # knees, hocks, fetlocks, shoulders, hips at least
         self.assertEqual(len(j.tracks), 24)
         self.assertEqual(j.tracks[0].shape, (len(j.skeleton.nodes), 2))
-        for joint in j.joints:
-            self.assertGreaterEqual(joint["turn"], 10)
+        for joint in joints:
+            self.assertGreaterEqual(joint.turn, 10)
 
     def test_writes_a_run(self):
         with tempfile.TemporaryDirectory() as tmp:
@@ -92,7 +93,8 @@ class Module(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "beta"):
             self.rt.set_beta("wide")
         with self.assertRaisesRegex(ValueError, "formats"):
-            self.rt.write("/tmp/never", formats="avi")
+            with tempfile.TemporaryDirectory() as tmp:
+                self.rt.write(os.path.join(tmp, "never"), formats="avi")
         with self.assertRaisesRegex(ValueError, "matcher"):
             self.rt.set_matcher("nearest")
         with self.assertRaisesRegex(ValueError, "transfer"):

@@ -152,6 +152,10 @@ TEST(Retargeter, NewWeightsAndBetaAgreeWithAFreshRetargeter) {
     EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-6) << "frame " << t;
   }
   EXPECT_THROW(rt.frame(rt.frames()), std::out_of_range);
+  // A matcher it does not know is refused, and the match stays.
+  EXPECT_THROW(rt.set_matcher("nearest"), InputError);
+  EXPECT_EQ(rt.options().matcher, "default");
+  EXPECT_LT((rt.frame(7).V - fresh.frame(7).V).cwiseAbs().maxCoeff(), 1e-6);
 }
 
 // Onto its own drawing, each target foot lands near where the reference's foot is, with the rotation copy

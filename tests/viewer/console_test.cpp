@@ -67,6 +67,11 @@ TEST_F(ConsoleTest, ViewEditsTheStateAsThePanelsDo) {
   EXPECT_EQ(run("view.vertices.shape"),
             std::vector<std::string>{"(" + std::to_string(session().shown().V.rows()) + ", 2)"});
   EXPECT_EQ(run("len(view.pairs) >= 3"), std::vector<std::string>{"True"});
+  run("view.zoom = 2; view.pan = (10, -5)");
+  EXPECT_FLOAT_EQ(state.zoom, 2);
+  EXPECT_FLOAT_EQ(state.pan_y, -5);
+  EXPECT_EQ(run("view.zoom = 0").size(), 1u); // refused
+  EXPECT_FLOAT_EQ(state.zoom, 2);
 }
 
 TEST_F(ConsoleTest, TheModuleImports) {

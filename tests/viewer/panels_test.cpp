@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 #include <imgui.h>
+#include <imgui_internal.h> // the hovered item's id: where a widget is, as a test engine finds it
 
 using namespace retarget2d::viewer;
 
@@ -33,12 +34,37 @@ protected:
     ImGui::EndFrame();
   }
 
-  PanelInfo info{24, 0.3, 0, 21, 0.46};
+  // The mouse at `at`, the left button held or not, for one frame.
+  void mouse(ViewState& state, ImVec2 at, bool down) {
+    ImGui::GetIO().MousePos = at, ImGui::GetIO().MouseDown[0] = down;
+    frame(state);
+  }
+
+  // Clicks the widget labelled `label` in the main window at its leftmost point, found by moving the mouse
+  // over the window until the widget is hovered; false when it is not there.
+  bool click(ViewState& state, const char* label) {
+    frame(state);
+    const ImGuiID id = ImGui::FindWindowByName("retarget2d")->GetID(label);
+    for (float y = 0; y < 720; y += 3)
+      for (float x = 12; x < 340; x += 4) {
+        mouse(state, ImVec2(x, y), false);
+        if (ImGui::GetHoveredID() != id) continue;
+        mouse(state, ImVec2(x, y), true);
+        mouse(state, ImVec2(x, y), false);
+        return true;
+      }
+    return false;
+  }
+
+  PanelInfo info{24, 0.3, 0, 21, 0.46, "", nullptr};
 };
 
 bool same(const ViewState& a, const ViewState& b) {
-  return a.frame == b.frame && a.playing == b.playing && a.eta == b.eta && a.gamma == b.gamma && a.beta == b.beta &&
-         a.feet == b.feet && !b.match_dirty && !b.beta_dirty && !b.transfer_dirty;
+  return a.frame == b.frame && a.playing == b.playing && a.fps == b.fps && a.paper == b.paper && a.eta == b.eta &&
+         a.gamma == b.gamma && a.beta == b.beta && a.beta_value == b.beta_value && a.feet == b.feet &&
+         a.reference == b.reference && a.skeletons == b.skeletons && a.labels == b.labels &&
+         a.matches == b.matches && a.wireframe == b.wireframe && a.zoom == b.zoom && a.pan_x == b.pan_x &&
+         a.pan_y == b.pan_y && !b.match_dirty && !b.beta_dirty && !b.transfer_dirty && !b.command_dirty;
 }
 
 } // namespace
@@ -68,4 +94,49 @@ TEST_F(Panels, SpacePlaysOrPausesAndArrowsStep) {
   frame(state, {2}); // left twice from 1: round to the last frame
   EXPECT_EQ(state.frame, info.frames - 1);
   EXPECT_FALSE(state.match_dirty || state.beta_dirty || state.transfer_dirty); // no re-solve asked for
+}
+
+TEST_F(Panels, TheirWidgetsRaiseTheDirtyFlagsOfWhatTheyChange) {
+  ViewState state;
+  ASSERT_TRUE(click(state, "foot placement"));
+  EXPECT_TRUE(state.feet);
+  EXPECT_TRUE(state.transfer_dirty);
+  EXPECT_FALSE(state.match_dirty || state.beta_dirty);
+
+  // A weight is applied when its slider is let go: clicked at its left end, eta goes to 0.
+  state = ViewState{};
+  ASSERT_TRUE(click(state, "eta (bone angles)"));
+  EXPECT_LT(state.eta, 0.1f);
+  EXPECT_TRUE(state.match_dirty);
+  EXPECT_FALSE(state.beta_dirty || state.transfer_dirty);
+
+  state = ViewState{};
+  state.zoom = 3, state.pan_x = 40;
+  ASSERT_TRUE(click(state, "reset view"));
+  EXPECT_EQ(state.zoom, 1);
+  EXPECT_EQ(state.pan_x, 0);
+  EXPECT_FALSE(state.match_dirty || state.beta_dirty || state.transfer_dirty);
+}
+
+TEST_F(Panels, TheWheelZoomsAndADragPansOverTheCharactersOnly) {
+  ViewState state;
+  ImGuiIO& io = ImGui::GetIO();
+  mouse(state, ImVec2(900, 400), false);
+  io.MouseWheel = 2;
+  mouse(state, ImVec2(900, 400), false);
+  io.MouseWheel = 0;
+  EXPECT_NEAR(state.zoom, 1.15f * 1.15f, 1e-4);
+  mouse(state, ImVec2(900, 400), true);
+  for (int i = 1; i <= 10; ++i) mouse(state, ImVec2(900 + 3.0f * i, 400 - 2.0f * i), true);
+  mouse(state, ImVec2(930, 380), false);
+  EXPECT_GT(state.pan_x, 20); // past the drag threshold, every step counts
+  EXPECT_LT(state.pan_y, -10);
+  // Over the panel, the wheel scrolls the panel.
+  const float zoom = state.zoom;
+  mouse(state, ImVec2(100, 100), false);
+  io.MouseWheel = 2;
+  mouse(state, ImVec2(100, 100), false);
+  io.MouseWheel = 0;
+  EXPECT_EQ(state.zoom, zoom);
+  EXPECT_FALSE(state.match_dirty || state.beta_dirty || state.transfer_dirty);
 }

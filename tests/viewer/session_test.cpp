@@ -25,7 +25,9 @@ Session& horse_onto_camel() {
 // The frame is solved when it changes or a dirty flag is raised, not otherwise; the flags are cleared.
 TEST(ViewerSession, SolvesOnlyWhatChanged) {
   Session& s = horse_onto_camel();
-  ViewState state;
+  ViewState state = s.view_state();
+  EXPECT_FALSE(state.paper || state.feet);
+  EXPECT_EQ(state.beta, Beta::One);
   state.frame = 3;
   EXPECT_TRUE(s.update(state));
   EXPECT_EQ(s.shown_frame(), 3);
@@ -49,6 +51,8 @@ TEST(ViewerSession, SolvesOnlyWhatChanged) {
   EXPECT_TRUE(s.update(state));
   EXPECT_FALSE(state.match_dirty);
   EXPECT_EQ(s.retargeter().match().matcher, "paper");
+  EXPECT_TRUE(s.view_state().paper); // the state a new view starts from follows the retargeter
+  EXPECT_TRUE(s.message().empty());
   const Eigen::MatrixX2d paper = s.shown().V;
   state.eta = 1.0f, state.gamma = 0.0f, state.match_dirty = true;
   EXPECT_TRUE(s.update(state));

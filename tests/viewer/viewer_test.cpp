@@ -60,11 +60,24 @@ TEST(Viewer, DrawsTheRetargetedFrameAndScrubs) {
 // No display at all: the input is read before a window is asked for.
 TEST(Viewer, BadInputExits2WithOneLineAndNoScreenshot) {
   test::TempDir tmp;
-  const test::RunResult r =
-      test::run_program("env -u DISPLAY -u WAYLAND_DISPLAY '" RETARGET2D_VIEWER "' --reference /nonexistent/gallop "
-                        "--target '" + kData + "characters/camel/image.png' --screenshot '" + tmp.file("x.png") + "'");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("/nonexistent/gallop"), std::string::npos) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(tmp.file("x.png")));
+  const std::string gallop = "--reference '" + kData + "motions/horse-gallop' ";
+  const std::string camel = "--target '" + kData + "characters/camel/image.png' ";
+  const std::string shot = " --screenshot '" + tmp.file("x.png") + "'";
+  const struct {
+    std::string args, named; // what is wrong, and what the message must name
+  } cases[] = {
+      {"--reference /nonexistent/gallop " + camel + shot, "/nonexistent/gallop"},
+      {gallop + camel + "--frame 24" + shot, "has 24 frames"},
+      {gallop + camel + "--reference-image /nonexistent/horse.png" + shot, "/nonexistent/horse.png"},
+      {gallop + camel + "--python 'view.beta = \"wide\"'" + shot, "--python view.beta"},
+      {gallop + camel + "--screenshot '" + tmp.file("no/such/x.png") + "'", "its folder does not exist"},
+  };
+  for (const auto& c : cases) {
+    const test::RunResult r =
+        test::run_program("env -u DISPLAY -u WAYLAND_DISPLAY '" RETARGET2D_VIEWER "' " + c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args;
+    EXPECT_NE(r.err.find(c.named), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(tmp.path()));
 }

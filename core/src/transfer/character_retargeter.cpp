@@ -16,18 +16,12 @@ std::unique_ptr<Retargeter> character_retargeter(Sequence reference, TargetChara
     }
     joints = &found;
   }
-  std::unique_ptr<Retargeter> rt;
   try {
-    rt = std::make_unique<Retargeter>(std::move(reference), std::move(target.mesh.mesh), std::move(target.skeleton),
-                                      options, joints, std::move(target.stems));
+    return std::make_unique<Retargeter>(std::move(reference), std::move(target.mesh.mesh), std::move(target.skeleton),
+                                        options, joints, std::move(target.stems));
   } catch (const InputError& e) {
     rethrow_with_file(target_name, e);
   }
-  // Fewer than three pairs leave the orientation and most bones undetermined: nothing to transfer.
-  if (rt->match().pairs.size() < 3)
-    throw InputError(target_name + ": its skeleton cannot be matched to the reference's (" +
-                     std::to_string(rt->match().pairs.size()) + " node pairs)");
-  return rt;
 }
 
 } // namespace retarget2d

@@ -119,12 +119,23 @@ Polyline chord_path(const Skeleton& s, const SkeletonGraph& g, int a, int b) {
   return out;
 }
 
+void check_matcher(const std::string& matcher) {
+  if (matcher != "default" && matcher != "paper") throw InputError("matcher " + matcher + ": must be default or paper");
+}
+
 } // namespace
+
+Transfer transfer_from_string(const std::string& text, const std::string& option) {
+  if (text == "rotations") return Transfer::Rotations;
+  if (text == "feet") return Transfer::Feet;
+  throw InputError(option + " " + text + ": must be rotations or feet");
+}
 
 Retargeter::Retargeter(Sequence reference, Mesh target, Skeleton target_skeleton, const RetargetOptions& options,
                        const MotionJoints* joints, std::vector<LegStem> stems)
     : reference_(std::move(reference)), target_(std::move(target)), target_skeleton_(std::move(target_skeleton)),
       stems_(std::move(stems)), options_(options) {
+  check_matcher(options_.matcher);
   joints_ = joints ? *joints : motion_joints(reference_);
   if (joints_.corrected.skeleton.nodes.empty()) throw InputError("the reference has no skeleton");
   if (target_skeleton_.nodes.empty() || target_skeleton_.bones.empty())
@@ -188,16 +199,17 @@ Retargeter::Retargeter(Sequence reference, Mesh target, Skeleton target_skeleton
   factorise();
 }
 
-void Retargeter::set_weights(double eta, double gamma) {
-  options_.match.eta = eta, options_.match.gamma = gamma;
-  rematch();
-  factorise();
-}
-
-void Retargeter::set_matcher(const std::string& matcher) {
-  if (matcher != "default" && matcher != "paper") throw InputError("matcher " + matcher + ": must be default or paper");
-  options_.matcher = matcher;
-  rematch();
+void Retargeter::set_matching(double eta, double gamma, const std::string& matcher) {
+  check_matcher(matcher);
+  const RetargetOptions kept = options_;
+  options_.match.eta = eta, options_.match.gamma = gamma, options_.matcher = matcher;
+  try {
+    rematch();
+  } catch (const InputError&) {
+    options_ = kept;
+    rematch();
+    throw;
+  }
   factorise();
 }
 
@@ -233,6 +245,10 @@ void Retargeter::rematch() {
   TB_ = node_positions(transfer_skeleton_); // the pivots below move some of them, per match
   const Skeleton& R = joints_.corrected.skeleton;
   match_ = match_target();
+  // Fewer than three pairs leave the orientation and most bones undetermined: nothing to transfer.
+  if (match_.pairs.size() < 3)
+    throw InputError("its skeleton cannot be matched to the reference's (" + std::to_string(match_.pairs.size()) +
+                     " node pairs)");
   // The transfer moves the matched skeleton with slit stems doubled; where legs part is no longer a node
   // both follow, so its pair is dropped and each leg's chord runs from the trunk down its own leg.
   const Skeleton& T = transfer_skeleton_;

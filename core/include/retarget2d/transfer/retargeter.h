@@ -20,10 +20,13 @@ namespace retarget2d {
 
 // How the legs move (method 4): the paper's rotation copy, or foot placement.
 enum class Transfer { Rotations, Feet };
+// Transfer from its spelling on the command line and in Python: "rotations" or "feet". Throws InputError
+// naming `option` (e.g. "--transfer") otherwise.
+Transfer transfer_from_string(const std::string& text, const std::string& option = "transfer");
 
 struct RetargetOptions {
   MatchOptions match;              // eta, gamma and pairs given by hand
-  std::string matcher = "default"; // or "paper"
+  std::string matcher = "default"; // or "paper" (InputError otherwise)
   Beta beta;                       // scale across each bone (method 3.1); default one
   // The root's motion is the reference trunk's, its translation scaled by this; 0 takes the size ratio of
   // the two characters (the square root of their area ratio).
@@ -123,14 +126,14 @@ public:
   // The target in reference frame t (0-based).
   RetargetFrame frame(int t) const;
 
-  // New matching weights: re-matches and re-assigns triangles; the factor is kept (it depends on the mesh
-  // and the constrained vertices only: the root's, the nodes' and, with foot placement, the feet's, which
-  // stay unless the match moves them).
-  void set_weights(double eta, double gamma);
-  // The default matcher or the paper's ("default", "paper"; InputError otherwise): re-matches as set_weights
-  // does. The weights pick the paper matcher's pairs; the default matcher's come from the body plan, and the
-  // weights only score them.
-  void set_matcher(const std::string& matcher);
+  // New matching weights and matcher ("default" or "paper"): re-matches and re-assigns triangles; the factor
+  // is kept (it depends on the mesh and the constrained vertices only: the root's, the nodes' and, with foot
+  // placement, the feet's, which stay unless the match moves them). The weights pick the paper matcher's
+  // pairs; the default matcher's come from the body plan, and the weights only score them. A match of fewer
+  // than three node pairs throws InputError and leaves the previous match in place.
+  void set_matching(double eta, double gamma, const std::string& matcher);
+  void set_weights(double eta, double gamma) { set_matching(eta, gamma, options_.matcher); }
+  void set_matcher(const std::string& matcher) { set_matching(options_.match.eta, options_.match.gamma, matcher); }
   // A new cross-bone scale: only the per-frame right-hand side changes.
   void set_beta(const Beta& beta) { options_.beta = beta; }
   // Rotation copy or foot placement: foot placement adds constraints at the feet, so switching refactorises
@@ -154,7 +157,7 @@ public:
 
 private:
   SkeletonMatch match_target() const; // the reference's corrected skeleton onto the target's, by options_
-  void rematch();   // match, chords, orientation, assignment, root
+  void rematch();   // match, chords, orientation, assignment, root; InputError under three node pairs
   void factorise(); // the solver for the current root vertices
   void smooth_face_bones();
   void blend_weights();

@@ -74,6 +74,17 @@ PYBIND11_EMBEDDED_MODULE(retarget2d_viewer, m) {
           "pan", [](const View& v) { return py::make_tuple(v.state->pan_x, v.state->pan_y); },
           [](View& v, std::pair<float, float> p) { v.state->pan_x = p.first, v.state->pan_y = p.second; },
           "(x, y) screen pixels")
+      .def(
+          "export",
+          [](View& v, const std::string& folder, const std::string& formats) {
+            if (folder.size() >= v.state->export_dir.size() || formats.size() >= v.state->export_formats.size())
+              throw py::value_error("export: the folder's or the formats' name is too long");
+            v.state->export_dir = retarget2d::viewer::text_field<512>(folder);
+            v.state->export_formats = retarget2d::viewer::text_field<64>(formats);
+            v.state->export_dirty = true;
+          },
+          py::arg("folder"), py::arg("formats") = "png,mp4",
+          "every frame with the current settings into FOLDER, as `retarget2d run -o` writes it, after this line")
       .def_property_readonly(
           "vertices", [](const View& v) { return v.session->shown().V; }, "the shown frame's target vertices")
       .def_property_readonly(

@@ -158,7 +158,7 @@ int main(int argc, char** argv) {
         ImGui::NewFrame();
         const RetargetFrame& shown = session.shown();
         draw_panels(state, {rt.frames(), shown.solve_ms, shown.flipped, static_cast<int>(rt.match().pairs.size()),
-                            rt.match().confidence, session.message(), &console.log()});
+                            rt.match().confidence, session.message(), session.message_is_error(), &console.log()});
         // The work, once, after the UI: the console's line first (it edits the state as the panels do).
         if (state.command_dirty) {
           console.run(state.command.data(), state, session);
@@ -183,8 +183,9 @@ int main(int argc, char** argv) {
         ImGui::Render();
         renderer.draw(fw, fh, {w, h}, state.wireframe);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-        // The panel sizes itself on its first frame: the picture is taken on the second.
-        if (!screenshot.empty() && ++shots == 2) {
+        // The panel sizes itself a frame after what it shows changes (the first frame, the work after it, an
+        // export's message): the picture is taken on the third.
+        if (!screenshot.empty() && ++shots == 3) {
           cv::Mat pixels(fh, fw, CV_8UC4);
           glPixelStorei(GL_PACK_ALIGNMENT, 1);
           glReadPixels(0, 0, fw, fh, GL_BGRA, GL_UNSIGNED_BYTE, pixels.data);

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 
 namespace retarget2d::viewer {
@@ -55,6 +56,12 @@ void transfer(ViewState& s) {
   s.transfer_dirty |= ImGui::Checkbox("foot placement", &s.feet);
 }
 
+void exporting(ViewState& s) {
+  ImGui::InputText("folder", s.export_dir.data(), s.export_dir.size());
+  ImGui::InputText("formats", s.export_formats.data(), s.export_formats.size());
+  if (ImGui::Button("export every frame")) s.export_dirty = true;
+}
+
 void display(ViewState& s) {
   ImGui::Checkbox("reference", &s.reference);
   ImGui::SameLine();
@@ -89,19 +96,21 @@ void console(ViewState& s, const std::vector<std::string>& log) {
 
 void draw_panels(ViewState& state, const PanelInfo& info) {
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
+  // As tall as what it shows (a section opened, a message), 330 wide.
+  ImGui::SetNextWindowSizeConstraints(ImVec2(330, 0), ImVec2(330, FLT_MAX));
   input(state, info);
-  ImGui::Begin("retarget2d");
+  ImGui::Begin("retarget2d", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
   ImGui::PushItemWidth(-150); // room for the labels
   if (ImGui::CollapsingHeader("Timeline", ImGuiTreeNodeFlags_DefaultOpen)) timeline(state, info);
   if (ImGui::CollapsingHeader("Matching", ImGuiTreeNodeFlags_DefaultOpen)) matching(state);
   if (ImGui::CollapsingHeader("Transfer", ImGuiTreeNodeFlags_DefaultOpen)) transfer(state);
   if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) display(state);
+  if (ImGui::CollapsingHeader("Export")) exporting(state);
   ImGui::Separator();
   ImGui::Text("%d node pairs, confidence %.2f", info.pairs, info.confidence);
   ImGui::Text("frame solved in %.1f ms, %d turned triangles", info.solve_ms, info.flipped);
   if (!info.message.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.75f, 0.1f, 0.1f, 1));
+    ImGui::PushStyleColor(ImGuiCol_Text, info.error ? ImVec4(0.75f, 0.1f, 0.1f, 1) : ImVec4(0.1f, 0.45f, 0.1f, 1));
     ImGui::TextWrapped("%s", info.message.c_str());
     ImGui::PopStyleColor();
   }

@@ -14,11 +14,12 @@ struct PanelInfo {
   double solve_ms = 0;
   int flipped = 0, pairs = 0;
   double confidence = 0;
-  std::string message;                                // why the last change was refused, if it was
+  std::string message; // what the last change or export came to (Session::message)
+  bool error = false;   // the message says why something was refused
   const std::vector<std::string>* console = nullptr; // the console's log; no console window without it
 };
 
-// One window, a section per concern: timeline, matching, transfer, display, the last solve; and the
+// One window, a section per concern: timeline, matching, transfer, display, export, the last solve; and the
 // console's window. Keys and the mouse outside the windows: space plays or pauses, the arrows step, the wheel
 // zooms, a drag pans.
 void draw_panels(ViewState& state, const PanelInfo& info);

@@ -2,6 +2,7 @@
 
 #include "retarget2d/error.h"
 #include "retarget2d/image/read_image.h"
+#include "retarget2d/io/run_export.h"
 #include "retarget2d/mesh/mesh_mask.h"
 #include "retarget2d/transfer/character_retargeter.h"
 
@@ -29,7 +30,7 @@ Session::Session(const std::string& reference, const std::string& target, int tr
     reference_texture_.setTo(cv::Scalar(0, 0, 0, 0), mask == 0);
   }
   TargetCharacter character = target_from_image(read_image(target), target, {triangles});
-  target_texture_ = character.texture;
+  target_texture_ = character.texture, target_flanks_ = character.flanks;
   rt_ = character_retargeter(std::move(sequence), std::move(character), RetargetOptions{}, reference, target);
 }
 
@@ -53,7 +54,7 @@ bool Session::update(ViewState& state) {
       rt_->set_matching(state.eta, state.gamma, state.paper ? "paper" : "default");
       message_.clear(), changed = true;
     } catch (const InputError& e) {
-      message_ = std::string(e.what()) + "; the previous match is kept";
+      message_ = std::string(e.what()) + "; the previous match is kept", message_error_ = true;
       const ViewState kept = view_state();
       state.paper = kept.paper, state.eta = kept.eta, state.gamma = kept.gamma;
     }
@@ -65,6 +66,21 @@ bool Session::update(ViewState& state) {
   if (state.transfer_dirty) {
     rt_->set_transfer(state.feet ? Transfer::Feet : Transfer::Rotations);
     state.transfer_dirty = false, changed = true;
+  }
+  if (state.export_dirty) {
+    state.export_dirty = false;
+    const std::string dir = state.export_dir.data();
+    try {
+      if (dir.empty()) throw InputError("export: no folder given");
+      RunExport e = run_export_formats(state.export_formats.data());
+      e.flanks = target_flanks_;
+      const RunReport r = write_run(*rt_, target_texture_, dir, e);
+      message_ = "wrote " + std::to_string(r.frames) + " frames to " + dir + " (" + std::to_string(r.flipped) +
+                 " triangles turned over)";
+      message_error_ = false;
+    } catch (const InputError& e) {
+      message_ = e.what(), message_error_ = true;
+    }
   }
   state.frame = std::clamp(state.frame, 0, rt_->frames() - 1);
   if (!changed && state.frame == shown_frame_) return false;

@@ -9,8 +9,16 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <string_view>
 
 namespace retarget2d::viewer {
+
+// A text field's buffer for ImGui, holding `text` (cut to fit).
+template <size_t N> constexpr std::array<char, N> text_field(std::string_view text) {
+  std::array<char, N> out{};
+  for (size_t i = 0; i < text.size() && i + 1 < N; ++i) out[i] = text[i];
+  return out;
+}
 
 // What the panels edit. Session::view_state() starts it from the retargeter's options.
 struct ViewState {
@@ -28,6 +36,9 @@ struct ViewState {
   float pan_x = 0, pan_y = 0; // screen pixels, both characters alike
   std::array<char, 512> command{}; // the console's input line
   bool command_dirty = false;      // it was entered: the console runs it after the UI
+  std::array<char, 512> export_dir{};   // where Export writes the run (as `retarget2d run -o` does)
+  std::array<char, 64> export_formats = text_field<64>("png,mp4"); // obj, png, mp4, gif, comma-separated
+  bool export_dirty = false;             // Export was pressed: Session::update writes the run
   // Raised by the panels, cleared by Session::update.
   bool match_dirty = false, beta_dirty = false, transfer_dirty = false;
 };
@@ -48,10 +59,13 @@ public:
   // Applies what the panels changed (the matcher or its weights: a re-match; beta: the right-hand side; foot
   // placement: one refactorisation), then solves state.frame if it or anything else changed. Returns whether
   // it solved. A re-match the retargeter refuses (too few node pairs) puts the state's matcher and weights
-  // back and leaves its reason in message().
+  // back and leaves its reason in message(). An export writes every frame with the current settings (a
+  // second or so per 24 frames, the window waiting).
   bool update(ViewState& state);
-  // Why the last change was refused; empty when it was not.
+  // What the last change or export came to when there is something to say: why it was refused (an error),
+  // or where the export went.
   const std::string& message() const { return message_; }
+  bool message_is_error() const { return message_error_; }
 
   const Retargeter& retargeter() const { return *rt_; }
   const RetargetFrame& shown() const { return shown_; }
@@ -62,10 +76,11 @@ public:
 
 private:
   std::unique_ptr<Retargeter> rt_;
-  cv::Mat reference_texture_, target_texture_;
+  cv::Mat reference_texture_, target_texture_, target_flanks_;
   RetargetFrame shown_;
   int shown_frame_ = -1;
   std::string message_;
+  bool message_error_ = false;
 };
 
 } // namespace retarget2d::viewer

@@ -72,6 +72,10 @@ TEST_F(ConsoleTest, ViewEditsTheStateAsThePanelsDo) {
   EXPECT_FLOAT_EQ(state.pan_y, -5);
   EXPECT_EQ(run("view.zoom = 0").size(), 1u); // refused
   EXPECT_FLOAT_EQ(state.zoom, 2);
+  run("view.export('/somewhere/camel', 'obj,gif')"); // written by the session after the line
+  EXPECT_TRUE(state.export_dirty);
+  EXPECT_EQ(std::string(state.export_dir.data()), "/somewhere/camel");
+  EXPECT_EQ(std::string(state.export_formats.data()), "obj,gif");
 }
 
 TEST_F(ConsoleTest, TheModuleImports) {

@@ -56,7 +56,7 @@ protected:
     return false;
   }
 
-  PanelInfo info{24, 0.3, 0, 21, 0.46, "", nullptr};
+  PanelInfo info{24, 0.3, 0, 21, 0.46, "", false, nullptr};
 };
 
 bool same(const ViewState& a, const ViewState& b) {

@@ -4,8 +4,11 @@
 #include "session.h"
 
 #include "retarget2d/error.h"
+#include "support/test_support.h"
 
 #include <gtest/gtest.h>
+
+#include <filesystem>
 
 using namespace retarget2d;
 using namespace retarget2d::viewer;
@@ -98,6 +101,32 @@ TEST(ViewerSession, OverlayDrawsSkeletonsCorrespondencesAndLabels) {
   const SceneOverlay alone = scene_overlay(s, state, left, right);
   EXPECT_EQ(alone.lines.size(), 2 * target.bones.size());
   EXPECT_EQ(alone.nodes.size(), target.nodes.size());
+}
+
+// Export writes the run with the current settings, as `retarget2d run` does, and says where it went.
+TEST(ViewerSession, ExportsEveryFrame) {
+  Session& s = horse_onto_camel();
+  test::TempDir tmp;
+  ViewState state = s.view_state();
+  state.export_dir = text_field<512>(tmp.file("camel"));
+  state.export_formats = text_field<64>("obj");
+  state.export_dirty = true;
+  s.update(state);
+  EXPECT_FALSE(state.export_dirty);
+  EXPECT_FALSE(s.message_is_error()) << s.message();
+  EXPECT_NE(s.message().find("wrote 24 frames to " + tmp.file("camel")), std::string::npos) << s.message();
+  EXPECT_TRUE(std::filesystem::exists(tmp.file("camel/mesh/frame_0024.obj")));
+  EXPECT_FALSE(std::filesystem::exists(tmp.file("camel/animation.mp4"))); // only what was asked for
+  state.export_dir = text_field<512>(tmp.file("no/such/camel"));
+  state.export_dirty = true;
+  s.update(state);
+  EXPECT_TRUE(s.message_is_error());
+  EXPECT_NE(s.message().find("its folder does not exist"), std::string::npos) << s.message();
+  state.export_dir = text_field<512>(tmp.file("wrong")), state.export_formats = text_field<64>("avi");
+  state.export_dirty = true;
+  s.update(state);
+  EXPECT_TRUE(s.message_is_error());
+  EXPECT_FALSE(std::filesystem::exists(tmp.file("wrong")));
 }
 
 TEST(ViewerSession, BadInputNamesTheFile) {

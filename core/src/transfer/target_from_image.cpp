@@ -8,6 +8,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+
 namespace retarget2d {
 
 TargetCharacter target_from_image(const Image& image, const std::string& name, const TargetOptions& o) {
@@ -43,6 +45,16 @@ TargetCharacter target_from_image(const Image& image, const std::string& name, c
       std::vector<cv::Mat> channels;
       cv::split(image.bgra, channels);
       cv::GaussianBlur(whole.mask, channels[3], cv::Size(), 0.7);
+      cv::merge(channels, out.texture);
+    }
+    // A silhouette drawn in flat white (MPEG-7's masks are white on black) would vanish on the white its
+    // frames are shown on: it is shown mid grey, as the reference's silhouettes are.
+    cv::Scalar mean, spread;
+    cv::meanStdDev(image.bgra, mean, spread, whole.mask);
+    if (std::min({mean[0], mean[1], mean[2]}) > 235 && std::max({spread[0], spread[1], spread[2]}) < 8) {
+      std::vector<cv::Mat> channels;
+      cv::split(out.texture, channels);
+      for (int c = 0; c < 3; ++c) channels[static_cast<size_t>(c)].setTo(128);
       cv::merge(channels, out.texture);
     }
   } catch (const InputError& e) {

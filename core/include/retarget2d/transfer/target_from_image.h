@@ -19,7 +19,8 @@ struct TargetCharacter {
   cv::Mat flanks;      // CV_8U, the image's size: 255 on the flank cuts (LegSlits::flanks), to draw them closed
   // BGRA, the image's size: the drawing to texture the frames with, transparent off the character (a
   // silhouette on a coloured background, as MPEG-7's white on black, would otherwise bring its background
-  // in wherever a frame samples just outside the outline).
+  // in wherever a frame samples just outside the outline); a flat white silhouette is made mid grey, to show
+  // on white.
   cv::Mat texture;
 };
 

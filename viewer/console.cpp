@@ -64,6 +64,9 @@ PYBIND11_EMBEDDED_MODULE(retarget2d_viewer, m) {
           "feet", [](const View& v) { return v.state->feet; },
           [](View& v, bool f) { v.state->feet = f, v.state->transfer_dirty = true; }, "foot placement")
       .def_property(
+          "parts", [](const View& v) { return v.state->parts; }, [](View& v, bool p) { v.state->parts = p; },
+          "the reference drawn in its near-rigid parts, its joints orange")
+      .def_property(
           "zoom", [](const View& v) { return v.state->zoom; },
           [](View& v, float z) {
             if (!(z > 0 && z < 1e3f)) throw py::value_error("zoom " + std::to_string(z) + ": must be positive");

@@ -129,6 +129,7 @@ int main(int argc, char** argv) {
       mesh_to_matrices(rt.reference().base, RV, RF);
       mesh_to_matrices(rt.target(), TV, TF);
       const int ref_mesh = renderer.add_mesh(RV, RF, {}, session.reference_texture());
+      const int ref_parts = renderer.add_picture(ref_mesh, session.reference_parts());
       const int target_mesh = renderer.add_mesh(TV, TF, rt.face_order(), session.target_texture());
       const Eigen::Vector4d ref_box = box(rt.reference().frames, 0.05), target_box = box({TV}, 0.25);
       const auto show = [&] { // the solved frame's positions
@@ -171,6 +172,7 @@ int main(int argc, char** argv) {
         const Placement target_at =
             fit(target_box, kPanel + (state.reference ? half : 0), 0, half, static_cast<float>(h), state);
         renderer.place(ref_mesh, ref_at.scale, ref_at.offset, state.reference);
+        renderer.show_picture(ref_mesh, state.parts ? ref_parts : 0);
         renderer.place(target_mesh, target_at.scale, target_at.offset);
         const SceneOverlay overlay = scene_overlay(session, state, ref_at, target_at);
         renderer.set_lines(overlay.lines);

@@ -71,6 +71,7 @@ void display(ViewState& s) {
   ImGui::Checkbox("A/C/E labels", &s.labels);
   ImGui::Checkbox("correspondences", &s.matches);
   ImGui::SameLine();
+  ImGui::Checkbox("motion parts", &s.parts);
   if (ImGui::Button("reset view")) s.zoom = 1, s.pan_x = s.pan_y = 0;
 }
 

@@ -100,7 +100,7 @@ Renderer::~Renderer() {
     glDeleteVertexArrays(1, &m.vao);
     const GLuint buffers[] = {m.positions, m.rest, m.indices};
     glDeleteBuffers(3, buffers);
-    glDeleteTextures(1, &m.texture);
+    glDeleteTextures(static_cast<GLsizei>(m.textures.size()), m.textures.data());
   }
   glDeleteVertexArrays(1, &line_vao_);
   glDeleteBuffers(1, &line_buffer_);
@@ -140,8 +140,17 @@ int Renderer::add_mesh(const Eigen::MatrixX2d& rest, const Eigen::MatrixX3i& F, 
                GL_STATIC_DRAW);
   glBindVertexArray(0);
 
-  glGenTextures(1, &m.texture);
-  glBindTexture(GL_TEXTURE_2D, m.texture);
+  meshes_.push_back(m);
+  const int mesh = static_cast<int>(meshes_.size()) - 1;
+  add_picture(mesh, picture);
+  return mesh;
+}
+
+int Renderer::add_picture(int mesh, const cv::Mat& picture) {
+  MeshBuffers& m = meshes_.at(static_cast<size_t>(mesh));
+  GLuint texture = 0;
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
   const cv::Mat bgra = picture.isContinuous() ? picture : picture.clone();
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, bgra.cols, bgra.rows, 0, GL_BGRA, GL_UNSIGNED_BYTE, bgra.data);
@@ -149,8 +158,15 @@ int Renderer::add_mesh(const Eigen::MatrixX2d& rest, const Eigen::MatrixX3i& F, 
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  meshes_.push_back(m);
-  return static_cast<int>(meshes_.size()) - 1;
+  m.textures.push_back(texture);
+  return static_cast<int>(m.textures.size()) - 1;
+}
+
+void Renderer::show_picture(int mesh, int picture) {
+  MeshBuffers& m = meshes_.at(static_cast<size_t>(mesh));
+  if (picture < 0 || picture >= static_cast<int>(m.textures.size()))
+    throw std::out_of_range("show_picture: no picture " + std::to_string(picture));
+  m.shown = picture;
 }
 
 void Renderer::set_positions(int mesh, const Eigen::MatrixX2d& V) {
@@ -196,7 +212,7 @@ void Renderer::draw(int width, int height, glm::vec2 screen, bool wireframe) con
     glUniform2f(u.offset, m.offset.x, m.offset.y);
     glUniform2f(u.size, m.size.x, m.size.y);
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, m.texture);
+    glBindTexture(GL_TEXTURE_2D, m.textures[static_cast<size_t>(m.shown)]);
     glBindVertexArray(m.vao);
     glUniform1i(u.wire, 0);
     glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);

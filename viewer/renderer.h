@@ -28,6 +28,10 @@ public:
   //   picture  BGRA, its rest positions' pixel frame
   int add_mesh(const Eigen::MatrixX2d& rest, const Eigen::MatrixX3i& F, const std::vector<int>& order,
                const cv::Mat& picture);
+  // Another picture for mesh `mesh` (BGRA, the same pixel frame as its first); returns its index (the first
+  // is 0). show_picture picks the one it is drawn with.
+  int add_picture(int mesh, const cv::Mat& picture);
+  void show_picture(int mesh, int picture);
   // Per frame: V  #V by 2 positions, uploaded into the existing buffer.
   void set_positions(int mesh, const Eigen::MatrixX2d& V);
   // Where mesh `mesh` goes on the screen: its pixel p at p * scale + offset; drawn only when visible.
@@ -41,7 +45,9 @@ public:
 
 private:
   struct MeshBuffers {
-    GLuint vao = 0, positions = 0, rest = 0, indices = 0, texture = 0;
+    GLuint vao = 0, positions = 0, rest = 0, indices = 0;
+    std::vector<GLuint> textures;
+    int shown = 0; // the texture drawn
     GLsizei count = 0, vertices = 0;
     glm::vec2 size{1, 1}, scale{1, 1}, offset{0, 0};
     bool visible = true;

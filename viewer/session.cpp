@@ -4,6 +4,7 @@
 #include "retarget2d/image/read_image.h"
 #include "retarget2d/io/run_export.h"
 #include "retarget2d/mesh/mesh_mask.h"
+#include "retarget2d/render/parts_overlay.h"
 #include "retarget2d/transfer/character_retargeter.h"
 
 #include <opencv2/imgproc.hpp>
@@ -32,6 +33,8 @@ Session::Session(const std::string& reference, const std::string& target, int tr
   TargetCharacter character = target_from_image(read_image(target), target, {triangles});
   target_texture_ = character.texture, target_flanks_ = character.flanks;
   rt_ = character_retargeter(std::move(sequence), std::move(character), RetargetOptions{}, reference, target);
+  reference_parts_ = parts_picture(rt_->reference().base, rt_->joints().parts, rt_->joints().borders, 1.0,
+                                   reference_texture_.size());
 }
 
 static_assert(Beta::One == 0 && Beta::Alpha == 1 && Beta::Number == 2, "the panel's beta combo lists them so");

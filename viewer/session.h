@@ -32,6 +32,7 @@ struct ViewState {
   float beta_value = 1;
   bool feet = false; // foot placement instead of the rotation copy
   bool reference = true, skeletons = true, labels = true, matches = true, wireframe = false;
+  bool parts = false; // the reference drawn in its near-rigid parts, its joints orange, instead of its picture
   float zoom = 1;           // about the middle of each character's half of the screen
   float pan_x = 0, pan_y = 0; // screen pixels, both characters alike
   std::array<char, 512> command{}; // the console's input line
@@ -73,10 +74,13 @@ public:
   // BGRA pictures for the two meshes, the image's size (the reference's: its image.png, or its silhouette).
   const cv::Mat& reference_texture() const { return reference_texture_; }
   const cv::Mat& target_texture() const { return target_texture_; }
+  // BGRA, the reference texture's size: its near-rigid parts and their borders (the joints orange), as the
+  // joints overlay draws them.
+  const cv::Mat& reference_parts() const { return reference_parts_; }
 
 private:
   std::unique_ptr<Retargeter> rt_;
-  cv::Mat reference_texture_, target_texture_, target_flanks_;
+  cv::Mat reference_texture_, target_texture_, target_flanks_, reference_parts_;
   RetargetFrame shown_;
   int shown_frame_ = -1;
   std::string message_;

@@ -4,11 +4,13 @@
 #include "session.h"
 
 #include "retarget2d/error.h"
+#include "retarget2d/mesh/mesh_mask.h"
 #include "support/test_support.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <set>
 
 using namespace retarget2d;
 using namespace retarget2d::viewer;
@@ -101,6 +103,27 @@ TEST(ViewerSession, OverlayDrawsSkeletonsCorrespondencesAndLabels) {
   const SceneOverlay alone = scene_overlay(s, state, left, right);
   EXPECT_EQ(alone.lines.size(), 2 * target.bones.size());
   EXPECT_EQ(alone.nodes.size(), target.nodes.size());
+}
+
+// The reference's parts picture: its texture's frame, each part in its own colour, transparent off the mesh.
+TEST(ViewerSession, DrawsTheReferencesParts) {
+  Session& s = horse_onto_camel();
+  const cv::Mat& parts = s.reference_parts();
+  ASSERT_EQ(parts.size(), s.reference_texture().size());
+  ASSERT_EQ(parts.type(), CV_8UC4);
+  std::set<uint32_t> colours;
+  int opaque = 0;
+  for (int y = 0; y < parts.rows; ++y)
+    for (int x = 0; x < parts.cols; ++x) {
+      const cv::Vec4b p = parts.at<cv::Vec4b>(y, x);
+      if (p[3] < 255) continue;
+      ++opaque;
+      colours.insert(static_cast<uint32_t>(p[0]) << 16 | static_cast<uint32_t>(p[1]) << 8 | p[2]);
+    }
+  EXPECT_GT(colours.size(), 10u); // the gallop has 10 to 25 parts, and their borders
+  // As much of the picture is opaque as the base pose covers (within its anti-aliased edge).
+  const cv::Mat mask = mesh_mask(s.retargeter().reference().base);
+  EXPECT_NEAR(opaque, cv::countNonZero(mask), 0.05 * cv::countNonZero(mask));
 }
 
 // Export writes the run with the current settings, as `retarget2d run` does, and says where it went.

@@ -55,6 +55,16 @@ TEST(Viewer, DrawsTheRetargetedFrameAndScrubs) {
   cv::Mat moved;
   cv::bitwise_xor(ma, mb, moved);
   EXPECT_GT(cv::countNonZero(moved), 0.1 * cv::countNonZero(ma));
+
+  // The reference in its motion parts: its joints' orange borders drawn where its picture was.
+  const test::RunResult c = view(args + "'" + tmp.file("c.png") + "' --frame 0 --python 'view.parts = True'");
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  const cv::Mat shot_c = cv::imread(tmp.file("c.png"));
+  const cv::Rect left(350, 0, 465, 720);
+  cv::Mat orange_a, orange_c;
+  cv::inRange(shot_a(left), cv::Scalar(0, 120, 230), cv::Scalar(40, 160, 255), orange_a);
+  cv::inRange(shot_c(left), cv::Scalar(0, 120, 230), cv::Scalar(40, 160, 255), orange_c);
+  EXPECT_GT(cv::countNonZero(orange_c), cv::countNonZero(orange_a) + 200);
 }
 
 // No display at all: the input is read before a window is asked for.

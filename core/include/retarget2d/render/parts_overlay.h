@@ -17,4 +17,9 @@ namespace retarget2d {
 cv::Mat parts_overlay(const Mesh& mesh, const Eigen::VectorXi& parts, const std::vector<PartBorder>& borders,
                       const Skeleton& skeleton, int max_side = 1200);
 
+// The same parts and borders without the skeleton, as a BGRA picture of `size` (the mesh's pixels times
+// `scale`), transparent off the mesh: to texture the mesh with, so the parts move with it.
+cv::Mat parts_picture(const Mesh& mesh, const Eigen::VectorXi& parts, const std::vector<PartBorder>& borders,
+                      double scale, cv::Size size);
+
 } // namespace retarget2d

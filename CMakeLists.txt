@@ -20,6 +20,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GIF REQUIRED IMPORTED_TARGET libgif)
+find_package(PNG 1.6 REQUIRED) # read directly: OpenCV lets libpng print its warnings
 # The Python module (core/python) and its tests run on Debian's interpreter, the one python3-numpy and
 # pybind11-dev serve (a pyenv or venv python3 earlier on PATH may lack both).
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)

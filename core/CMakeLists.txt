@@ -68,7 +68,7 @@ add_library(retarget2d::core ALIAS retarget2d_core)
 target_include_directories(retarget2d_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(retarget2d_core
   PUBLIC Eigen3::Eigen ${OpenCV_LIBS} OpenMeshCore
-  PRIVATE PkgConfig::GIF nlohmann_json::nlohmann_json retarget2d_warnings)
+  PRIVATE PkgConfig::GIF PNG::PNG nlohmann_json::nlohmann_json retarget2d_warnings)
 target_include_directories(retarget2d_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 # M_PI and friends; OpenMesh's own headers expect them too.
 target_compile_definitions(retarget2d_core PUBLIC _USE_MATH_DEFINES)

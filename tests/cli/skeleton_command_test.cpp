@@ -26,6 +26,15 @@ TEST(CliSkeleton, WritesTheSkeletonAndItsOverlay) {
   EXPECT_EQ(again.exit_code, 0) << again.err;
 }
 
+// A real drawing whose PNG carries an sRGB profile libpng warns about: nothing on stderr.
+TEST(CliSkeleton, ReadsARealDrawingQuietly) {
+  RETARGET2D_SHARED_DATA_OR_SKIP(data);
+  test::TempDir tmp;
+  const auto r = test::run_cli("skeleton '" + data + "/characters/glid/deer/image.png' -o " + tmp.file("s.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+}
+
 TEST(CliSkeleton, BadInputIsExitCodeTwoWithNothingWritten) {
   test::TempDir tmp;
   std::ofstream(tmp.file("bad.json")) << R"({"format": "retarget2d.skeleton/1", "nodes": [{"id": 0, "x": 1, "y": 1},

@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <filesystem>
 #include <fstream>
 
 using namespace retarget2d;
@@ -117,4 +118,24 @@ TEST(ReadImage, RefusesImagesOverTheSizeLimit) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("over the limit"), std::string::npos) << e.what();
   }
+}
+
+// PNG is read by libpng directly (its warnings kept off stderr): the same pixels as OpenCV reads, on every
+// real drawing of the shared data, one of which carries an sRGB profile libpng warns about.
+TEST(ReadImage, ReadsRealPngsAsOpenCvDoes) {
+  RETARGET2D_SHARED_DATA_OR_SKIP(data);
+  int n = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(data)) {
+    if (e.path().extension() != ".png") continue;
+    const Image ours = read_image(e.path().string());
+    cv::Mat theirs = cv::imread(e.path().string(), cv::IMREAD_UNCHANGED);
+    if (theirs.depth() != CV_8U) continue; // OpenCV keeps 16 bits; both scale them, not alike
+    EXPECT_EQ(ours.has_alpha, theirs.channels() == 4) << e.path();
+    if (theirs.channels() != 4)
+      cv::cvtColor(theirs, theirs, theirs.channels() == 1 ? cv::COLOR_GRAY2BGRA : cv::COLOR_BGR2BGRA);
+    ASSERT_EQ(ours.bgra.size(), theirs.size()) << e.path();
+    EXPECT_LE(cv::norm(ours.bgra, theirs, cv::NORM_INF), 1) << e.path();
+    ++n;
+  }
+  EXPECT_GT(n, 5);
 }

@@ -3,6 +3,7 @@
 #include "retarget2d/error.h"
 
 #include <gif_lib.h>
+#include <png.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -20,13 +21,38 @@ void check_size(const std::string& path, long long width, long long height) {
                      std::to_string(kMaxImagePixels / 1'000'000) + " megapixels");
 }
 
-bool is_gif(const std::string& path) {
+// Whether the file starts with `magic`.
+bool starts_with(const std::string& path, const std::string& magic) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) return false;
-  char magic[3] = {0, 0, 0};
-  const bool ok = std::fread(magic, 1, 3, f) == 3 && magic[0] == 'G' && magic[1] == 'I' && magic[2] == 'F';
+  std::string head(magic.size(), '\0');
+  const bool ok = std::fread(head.data(), 1, head.size(), f) == head.size() && head == magic;
   std::fclose(f);
   return ok;
+}
+
+// PNG through libpng's simplified API, which keeps libpng's warnings (an sRGB profile libpng thinks wrong,
+// common in drawings exported from paint programs) in png.message rather than printing them on stderr, as
+// OpenCV's reader lets libpng do. Any bit depth, palette or grey, to 8-bit BGRA with straight alpha.
+Image read_png(const std::string& path) {
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&png, path.c_str()))
+    throw InputError(path + ": not a readable image (PNG: " + png.message + ")");
+  Image image;
+  try {
+    check_size(path, png.width, png.height);
+    image.has_alpha = (png.format & PNG_FORMAT_FLAG_ALPHA) != 0;
+    png.format = PNG_FORMAT_BGRA;
+    image.bgra = cv::Mat(static_cast<int>(png.height), static_cast<int>(png.width), CV_8UC4);
+  } catch (...) {
+    png_image_free(&png);
+    throw;
+  }
+  // finish_read frees what begin_read took, whether it succeeds or not.
+  if (!png_image_finish_read(&png, nullptr, image.bgra.data, static_cast<png_int_32>(image.bgra.step), nullptr))
+    throw InputError(path + ": PNG data is damaged (" + png.message + ")");
+  return image;
 }
 
 // The first frame of a GIF composited onto its logical screen; pixels outside the frame and the
@@ -74,7 +100,8 @@ Image read_image(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError(path + ": no such file");
   if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not an image");
-  if (is_gif(path)) return read_gif(path);
+  if (starts_with(path, "GIF")) return read_gif(path);
+  if (starts_with(path, "\x89PNG\r\n\x1a\n")) return read_png(path);
 
   cv::Mat raw;
   try {

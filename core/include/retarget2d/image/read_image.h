@@ -14,8 +14,8 @@ struct Image {
   bool has_alpha = false; // the file carried an alpha channel or GIF transparency
 };
 
-// Reads PNG, JPEG, BMP and TIFF through OpenCV and GIF through giflib (first frame; OpenCV 4.6 reads no
-// GIF). 16-bit images are scaled to 8 bits. Throws InputError naming the file when it is missing,
+// Reads PNG through libpng (its warnings kept quiet), JPEG, BMP and TIFF through OpenCV and GIF through
+// giflib (first frame; OpenCV 4.6 reads no GIF). 16-bit images are scaled to 8 bits. Throws InputError naming the file when it is missing,
 // unreadable, empty or over the size limits.
 Image read_image(const std::string& path);
 

@@ -22,7 +22,7 @@ template <size_t N> constexpr std::array<char, N> text_field(std::string_view te
 
 // What the panels edit. Session::view_state() starts it from the retargeter's options.
 struct ViewState {
-  int frame = 0;      // reference frame shown, 0-based
+  int frame = 0; // reference frame shown, 0-based
   bool playing = true;
   float fps = 12;     // playback rate
   bool paper = false; // the paper's matcher (the weights pick its pairs) instead of the default one
@@ -33,13 +33,13 @@ struct ViewState {
   bool feet = false; // foot placement instead of the rotation copy
   bool reference = true, skeletons = true, labels = true, matches = true, wireframe = false;
   bool parts = false; // the reference drawn in its near-rigid parts, its joints orange, instead of its picture
-  float zoom = 1;           // about the middle of each character's half of the screen
+  float zoom = 1;     // about the middle of each character's half of the screen
   float pan_x = 0, pan_y = 0; // screen pixels, both characters alike
   std::array<char, 512> command{}; // the console's input line
   bool command_dirty = false;      // it was entered: the console runs it after the UI
-  std::array<char, 512> export_dir{};   // where Export writes the run (as `retarget2d run -o` does)
+  std::array<char, 512> export_dir{}; // where Export writes the run (as `retarget2d run -o` does)
   std::array<char, 64> export_formats = text_field<64>("png,mp4"); // obj, png, mp4, gif, comma-separated
-  bool export_dirty = false;             // Export was pressed: Session::update writes the run
+  bool export_dirty = false; // Export was pressed: Session::update writes the run
   // Raised by the panels, cleared by Session::update.
   bool match_dirty = false, beta_dirty = false, transfer_dirty = false;
 };
@@ -60,8 +60,8 @@ public:
   // Applies what the panels changed (the matcher or its weights: a re-match; beta: the right-hand side; foot
   // placement: one refactorisation), then solves state.frame if it or anything else changed. Returns whether
   // it solved. A re-match the retargeter refuses (too few node pairs) puts the state's matcher and weights
-  // back and leaves its reason in message(). An export writes every frame with the current settings (a
-  // second or so per 24 frames, the window waiting).
+  // back and leaves its reason in message(). An export writes every frame with the current settings (the
+  // window waits for it).
   bool update(ViewState& state);
   // What the last change or export came to when there is something to say: why it was refused (an error),
   // or where the export went.

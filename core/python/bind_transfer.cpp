@@ -76,7 +76,8 @@ void bind_transfer(py::module_& m) {
       .def("set_beta", [](Transfer2D& t, const py::object& beta) { t.retargeter->set_beta(beta_of(beta)); },
            py::arg("beta"), "a new cross-bone scale: only each frame's right-hand side changes")
       .def(
-          "set_transfer", [](Transfer2D& t, const std::string& name) { t.retargeter->set_transfer(transfer_from_string(name)); },
+          "set_transfer",
+          [](Transfer2D& t, const std::string& name) { t.retargeter->set_transfer(transfer_from_string(name)); },
           py::arg("transfer"), "rotations or feet (foot placement refactorises once)")
       .def_property_readonly(
           "faces", [](const Transfer2D& t) { return matrices(t.retargeter->target()).F; }, "#F by 3 the target's faces")

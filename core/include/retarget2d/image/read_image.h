@@ -15,8 +15,8 @@ struct Image {
 };
 
 // Reads PNG through libpng (its warnings kept quiet), JPEG, BMP and TIFF through OpenCV and GIF through
-// giflib (first frame; OpenCV 4.6 reads no GIF). 16-bit images are scaled to 8 bits. Throws InputError naming the file when it is missing,
-// unreadable, empty or over the size limits.
+// giflib (first frame; OpenCV 4.6 reads no GIF). 16-bit images are scaled to 8 bits. Throws InputError
+// naming the file when it is missing, unreadable, empty or over the size limits.
 Image read_image(const std::string& path);
 
 } // namespace retarget2d

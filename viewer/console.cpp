@@ -69,7 +69,9 @@ PYBIND11_EMBEDDED_MODULE(retarget2d_viewer, m) {
       .def_property(
           "zoom", [](const View& v) { return v.state->zoom; },
           [](View& v, float z) {
-            if (!(z > 0 && z < 1e3f)) throw py::value_error("zoom " + std::to_string(z) + ": must be positive");
+            using retarget2d::viewer::kMaxZoom, retarget2d::viewer::kMinZoom;
+            if (!(z >= kMinZoom && z <= kMaxZoom))
+              throw py::value_error("zoom " + std::to_string(z) + ": must be from 0.25 to 16");
             v.state->zoom = z;
           },
           "1 fits both characters; about the middle of each one's half of the screen")

@@ -14,7 +14,7 @@ namespace {
 void input(ViewState& s, const PanelInfo& info) {
   const ImGuiIO& io = ImGui::GetIO();
   if (!io.WantCaptureMouse) {
-    if (io.MouseWheel != 0) s.zoom = std::clamp(s.zoom * std::pow(1.15f, io.MouseWheel), 0.25f, 16.0f);
+    if (io.MouseWheel != 0) s.zoom = std::clamp(s.zoom * std::pow(1.15f, io.MouseWheel), kMinZoom, kMaxZoom);
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0)) s.pan_x += io.MouseDelta.x, s.pan_y += io.MouseDelta.y;
   }
   if (io.WantTextInput) return;

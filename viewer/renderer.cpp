@@ -148,6 +148,11 @@ int Renderer::add_mesh(const Eigen::MatrixX2d& rest, const Eigen::MatrixX3i& F, 
 
 int Renderer::add_picture(int mesh, const cv::Mat& picture) {
   MeshBuffers& m = meshes_.at(static_cast<size_t>(mesh));
+  // The shader maps rest positions into the picture by the first one's size.
+  const bool other_size =
+      !m.textures.empty() && (picture.cols != static_cast<int>(m.size.x) || picture.rows != static_cast<int>(m.size.y));
+  if (picture.type() != CV_8UC4 || other_size)
+    throw std::invalid_argument("add_picture: not a BGRA picture of the mesh's first picture's size");
   GLuint texture = 0;
   glGenTextures(1, &texture);
   glBindTexture(GL_TEXTURE_2D, texture);

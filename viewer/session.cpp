@@ -81,7 +81,7 @@ bool Session::update(ViewState& state) {
       message_ = "wrote " + std::to_string(r.frames) + " frames to " + dir + " (" + std::to_string(r.flipped) +
                  " triangles turned over)";
       message_error_ = false;
-    } catch (const InputError& e) {
+    } catch (const std::exception& e) { // a full disk, a folder that cannot be made: said, the viewer goes on
       message_ = e.what(), message_error_ = true;
     }
   }

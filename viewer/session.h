@@ -20,6 +20,8 @@ template <size_t N> constexpr std::array<char, N> text_field(std::string_view te
   return out;
 }
 
+constexpr float kMinZoom = 0.25f, kMaxZoom = 16; // the view's zoom, either way from fitting both characters
+
 // What the panels edit. Session::view_state() starts it from the retargeter's options.
 struct ViewState {
   int frame = 0; // reference frame shown, 0-based

@@ -1,6 +1,6 @@
 #pragma once
 // What the Python module holds: the core's objects with the file each came from (for error messages), and
-// the retargeter with the picture its frames are rendered from. Data only.
+// the retargeter with the picture its frames are rendered from; and the meshes' matrices as Python gets them.
 #include "retarget2d/io/sequence_io.h"
 #include "retarget2d/mesh/mesh.h"
 #include "retarget2d/transfer/retargeter.h"

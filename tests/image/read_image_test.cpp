@@ -51,10 +51,16 @@ TEST(ReadImage, ScalesSixteenBitImages) {
   test::TempDir tmp;
   cv::Mat img(20, 20, CV_16UC1, cv::Scalar(65535));
   img(cv::Rect(5, 5, 10, 10)).setTo(0);
+  img(cv::Rect(0, 0, 3, 3)).setTo(32768); // mid grey stays mid grey: scaled, not gamma-encoded
   ASSERT_TRUE(cv::imwrite(tmp.file("g16.png"), img));
   const Image read = read_image(tmp.file("g16.png"));
-  EXPECT_EQ(read.bgra.at<cv::Vec4b>(0, 0)[0], 255);
+  EXPECT_EQ(read.bgra.at<cv::Vec4b>(19, 19)[0], 255);
   EXPECT_EQ(read.bgra.at<cv::Vec4b>(10, 10)[0], 0);
+  EXPECT_NEAR(read.bgra.at<cv::Vec4b>(1, 1)[0], 128, 1);
+  cv::Mat colour(20, 20, CV_16UC4, cv::Scalar(65535, 32768, 0, 65535));
+  ASSERT_TRUE(cv::imwrite(tmp.file("c16.png"), colour));
+  const cv::Vec4b c = read_image(tmp.file("c16.png")).bgra.at<cv::Vec4b>(3, 3);
+  EXPECT_EQ(c, cv::Vec4b(255, 128, 0, 255));
 }
 
 TEST(ReadImage, ReadsGifFirstFrameAndTransparency) {
@@ -127,9 +133,10 @@ TEST(ReadImage, ReadsRealPngsAsOpenCvDoes) {
   int n = 0;
   for (const auto& e : std::filesystem::recursive_directory_iterator(data)) {
     if (e.path().extension() != ".png") continue;
-    const Image ours = read_image(e.path().string());
     cv::Mat theirs = cv::imread(e.path().string(), cv::IMREAD_UNCHANGED);
-    if (theirs.depth() != CV_8U) continue; // OpenCV keeps 16 bits; both scale them, not alike
+    ASSERT_FALSE(theirs.empty()) << e.path();
+    if (theirs.depth() != CV_8U) continue; // OpenCV keeps 16 bits, the test above scales them
+    const Image ours = read_image(e.path().string());
     EXPECT_EQ(ours.has_alpha, theirs.channels() == 4) << e.path();
     if (theirs.channels() != 4)
       cv::cvtColor(theirs, theirs, theirs.channels() == 1 ? cv::COLOR_GRAY2BGRA : cv::COLOR_BGR2BGRA);

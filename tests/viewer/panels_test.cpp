@@ -63,8 +63,10 @@ bool same(const ViewState& a, const ViewState& b) {
   return a.frame == b.frame && a.playing == b.playing && a.fps == b.fps && a.paper == b.paper && a.eta == b.eta &&
          a.gamma == b.gamma && a.beta == b.beta && a.beta_value == b.beta_value && a.feet == b.feet &&
          a.reference == b.reference && a.skeletons == b.skeletons && a.labels == b.labels &&
-         a.matches == b.matches && a.wireframe == b.wireframe && a.zoom == b.zoom && a.pan_x == b.pan_x &&
-         a.pan_y == b.pan_y && !b.match_dirty && !b.beta_dirty && !b.transfer_dirty && !b.command_dirty;
+         a.matches == b.matches && a.wireframe == b.wireframe && a.parts == b.parts && a.zoom == b.zoom &&
+         a.pan_x == b.pan_x && a.pan_y == b.pan_y && a.export_dir == b.export_dir &&
+         a.export_formats == b.export_formats && !b.match_dirty && !b.beta_dirty && !b.transfer_dirty &&
+         !b.command_dirty && !b.export_dirty;
 }
 
 } // namespace
@@ -129,7 +131,7 @@ TEST_F(Panels, TheWheelZoomsAndADragPansOverTheCharactersOnly) {
   mouse(state, ImVec2(900, 400), true);
   for (int i = 1; i <= 10; ++i) mouse(state, ImVec2(900 + 3.0f * i, 400 - 2.0f * i), true);
   mouse(state, ImVec2(930, 380), false);
-  EXPECT_GT(state.pan_x, 20); // past the drag threshold, every step counts
+  EXPECT_GT(state.pan_x, 20); // every step of the drag counts (no threshold)
   EXPECT_LT(state.pan_y, -10);
   // Over the panel, the wheel scrolls the panel.
   const float zoom = state.zoom;

@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <set>
+#include <map>
 
 using namespace retarget2d;
 using namespace retarget2d::viewer;
@@ -111,16 +111,20 @@ TEST(ViewerSession, DrawsTheReferencesParts) {
   const cv::Mat& parts = s.reference_parts();
   ASSERT_EQ(parts.size(), s.reference_texture().size());
   ASSERT_EQ(parts.type(), CV_8UC4);
-  std::set<uint32_t> colours;
+  std::map<uint32_t, int> colours; // opaque pixels per colour
   int opaque = 0;
   for (int y = 0; y < parts.rows; ++y)
     for (int x = 0; x < parts.cols; ++x) {
       const cv::Vec4b p = parts.at<cv::Vec4b>(y, x);
       if (p[3] < 255) continue;
       ++opaque;
-      colours.insert(static_cast<uint32_t>(p[0]) << 16 | static_cast<uint32_t>(p[1]) << 8 | p[2]);
+      ++colours[static_cast<uint32_t>(p[0]) << 16 | static_cast<uint32_t>(p[1]) << 8 | p[2]];
     }
-  EXPECT_GT(colours.size(), 10u); // the gallop has 10 to 25 parts, and their borders
+  // A colour per part, each over a part's area (blended edges are a few pixels of each of their colours).
+  int large = 0;
+  for (const auto& [colour, pixels] : colours) large += pixels >= 100;
+  const int parts_found = s.retargeter().joints().parts.maxCoeff() + 1;
+  EXPECT_GE(large, parts_found - 3) << parts_found << " parts"; // the smallest may be under 100 pixels
   // As much of the picture is opaque as the base pose covers (within its anti-aliased edge).
   const cv::Mat mask = mesh_mask(s.retargeter().reference().base);
   EXPECT_NEAR(opaque, cv::countNonZero(mask), 0.05 * cv::countNonZero(mask));

@@ -21,14 +21,14 @@ void check_size(const std::string& path, long long width, long long height) {
                      std::to_string(kMaxImagePixels / 1'000'000) + " megapixels");
 }
 
-// Whether the file starts with `magic`.
-bool starts_with(const std::string& path, const std::string& magic) {
+// The file's first bytes, fewer if it is shorter.
+std::string head(const std::string& path, size_t n) {
+  std::string out(n, '\0');
   std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return false;
-  std::string head(magic.size(), '\0');
-  const bool ok = std::fread(head.data(), 1, head.size(), f) == head.size() && head == magic;
+  if (!f) return {};
+  out.resize(std::fread(out.data(), 1, n, f));
   std::fclose(f);
-  return ok;
+  return out;
 }
 
 // PNG through libpng's simplified API, which keeps libpng's warnings (an sRGB profile libpng thinks wrong,
@@ -44,6 +44,7 @@ Image read_png(const std::string& path) {
     check_size(path, png.width, png.height);
     image.has_alpha = (png.format & PNG_FORMAT_FLAG_ALPHA) != 0;
     png.format = PNG_FORMAT_BGRA;
+    png.flags |= PNG_IMAGE_FLAG_16BIT_sRGB; // 16-bit channels scaled to 8 as they are, as OpenCV's reader does
     image.bgra = cv::Mat(static_cast<int>(png.height), static_cast<int>(png.width), CV_8UC4);
   } catch (...) {
     png_image_free(&png);
@@ -100,8 +101,9 @@ Image read_image(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError(path + ": no such file");
   if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not an image");
-  if (starts_with(path, "GIF")) return read_gif(path);
-  if (starts_with(path, "\x89PNG\r\n\x1a\n")) return read_png(path);
+  const std::string magic = head(path, 8);
+  if (magic.rfind("GIF", 0) == 0) return read_gif(path);
+  if (magic == "\x89PNG\r\n\x1a\n") return read_png(path);
 
   cv::Mat raw;
   try {

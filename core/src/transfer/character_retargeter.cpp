@@ -7,6 +7,7 @@ namespace retarget2d {
 std::unique_ptr<Retargeter> character_retargeter(Sequence reference, TargetCharacter target,
                                                  const RetargetOptions& options, const std::string& reference_name,
                                                  const std::string& target_name, const MotionJoints* joints) {
+  check_matcher(options.matcher); // the options' fault, not either file's
   MotionJoints found;
   if (!joints) {
     try {

@@ -119,11 +119,11 @@ Polyline chord_path(const Skeleton& s, const SkeletonGraph& g, int a, int b) {
   return out;
 }
 
+} // namespace
+
 void check_matcher(const std::string& matcher) {
   if (matcher != "default" && matcher != "paper") throw InputError("matcher " + matcher + ": must be default or paper");
 }
-
-} // namespace
 
 Transfer transfer_from_string(const std::string& text, const std::string& option) {
   if (text == "rotations") return Transfer::Rotations;
@@ -179,7 +179,7 @@ Retargeter::Retargeter(Sequence reference, Mesh target, Skeleton target_skeleton
   // The reference's joints the target lacks, from a first match; the match the transfer uses follows.
   if (options_.reference_joints)
     target_skeleton_ = with_reference_joints(target_skeleton_, joints_.corrected.skeleton, joints_.corrected.joint,
-                                             match_target(), stems_);
+                                             match_target(options_), stems_);
   // What does not depend on the match: the skeleton the transfer moves (slit stems doubled), its nearest
   // bones inside the shape, the reference's faces for point lookups, the blend's neighbour averaging.
   transfer_skeleton_ = split_stems(target_skeleton_, stems_);
@@ -195,21 +195,20 @@ Retargeter::Retargeter(Sequence reference, Mesh target, Skeleton target_skeleton
   average_.setFromTriplets(t.begin(), t.end());
   const Eigen::VectorXd norm = average_ * Eigen::VectorXd::Ones(F_.rows());
   average_ = norm.cwiseInverse().asDiagonal() * average_;
-  rematch();
+  SkeletonMatch match = match_target(options_);
+  check_pairs(match);
+  rematch(std::move(match));
   factorise();
 }
 
 void Retargeter::set_matching(double eta, double gamma, const std::string& matcher) {
   check_matcher(matcher);
-  const RetargetOptions kept = options_;
-  options_.match.eta = eta, options_.match.gamma = gamma, options_.matcher = matcher;
-  try {
-    rematch();
-  } catch (const InputError&) {
-    options_ = kept;
-    rematch();
-    throw;
-  }
+  RetargetOptions o = options_;
+  o.match.eta = eta, o.match.gamma = gamma, o.matcher = matcher;
+  SkeletonMatch match = match_target(o);
+  check_pairs(match); // before anything changes
+  options_ = o;
+  rematch(std::move(match));
   factorise();
 }
 
@@ -235,25 +234,36 @@ void Retargeter::factorise() {
                          Eigen::Map<const Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(w.size())), solver_);
 }
 
-SkeletonMatch Retargeter::match_target() const {
+SkeletonMatch Retargeter::match_target(const RetargetOptions& o) const {
   const Skeleton& R = joints_.corrected.skeleton;
-  return options_.matcher == "paper" ? match_skeletons_paper(R, target_skeleton_, options_.match)
-                                     : match_skeletons(R, target_skeleton_, options_.match);
+  return o.matcher == "paper" ? match_skeletons_paper(R, target_skeleton_, o.match)
+                              : match_skeletons(R, target_skeleton_, o.match);
 }
 
-void Retargeter::rematch() {
+// The transfer moves the matched skeleton with slit stems doubled; where legs part is no longer a node
+// both follow, so its pair is dropped and each leg's chord runs from the trunk down its own leg.
+std::set<int> Retargeter::parted() const {
+  std::set<int> out;
+  for (const LegStem& stem : stems_) out.insert(stem.part);
+  return out;
+}
+
+void Retargeter::check_pairs(const SkeletonMatch& match) const {
+  // Fewer than three pairs that move the target leave its orientation and most bones undetermined.
+  const std::set<int> parted_nodes = parted();
+  const auto moving = std::count_if(match.pairs.begin(), match.pairs.end(),
+                                    [&](const NodePair& p) { return !p.shared && !parted_nodes.count(p.target); });
+  if (moving < 3)
+    throw InputError("the target's skeleton cannot be matched to the reference's (" + std::to_string(moving) +
+                     " node pairs)");
+}
+
+void Retargeter::rematch(SkeletonMatch match) {
   TB_ = node_positions(transfer_skeleton_); // the pivots below move some of them, per match
   const Skeleton& R = joints_.corrected.skeleton;
-  match_ = match_target();
-  // Fewer than three pairs leave the orientation and most bones undetermined: nothing to transfer.
-  if (match_.pairs.size() < 3)
-    throw InputError("its skeleton cannot be matched to the reference's (" + std::to_string(match_.pairs.size()) +
-                     " node pairs)");
-  // The transfer moves the matched skeleton with slit stems doubled; where legs part is no longer a node
-  // both follow, so its pair is dropped and each leg's chord runs from the trunk down its own leg.
+  match_ = std::move(match);
   const Skeleton& T = transfer_skeleton_;
-  std::set<int> parted;
-  for (const LegStem& stem : stems_) parted.insert(stem.part);
+  const std::set<int> parted = this->parted();
   const SkeletonGraph gr(R), gt(T);
   const Eigen::Index nt = static_cast<Eigen::Index>(T.nodes.size());
   std::vector<int> ref_of(static_cast<size_t>(nt), -1); // target node index -> matched reference node index

@@ -39,7 +39,7 @@ TargetCharacter target_from_image(const Image& image, const std::string& name, c
     }
     out.mesh = mesh_from_foreground(cut, image.bgra.cols, image.bgra.rows, options);
     out.skeleton = first;
-    out.texture = image.bgra;
+    out.texture = image.bgra.clone(); // merged into below: the caller's image stays as it was
     if (whole.source != ForegroundMask::Source::Alpha) {
       // The mask's edge softened by about a pixel, as a drawing's own alpha would be.
       std::vector<cv::Mat> channels;
@@ -48,7 +48,7 @@ TargetCharacter target_from_image(const Image& image, const std::string& name, c
       cv::merge(channels, out.texture);
     }
     // A silhouette drawn in flat white (MPEG-7's masks are white on black) would vanish on the white its
-    // frames are shown on: it is shown mid grey, as the reference's silhouettes are.
+    // frames are shown on: it is shown mid grey, as the contact sheet shows a reference without a picture.
     cv::Scalar mean, spread;
     cv::meanStdDev(image.bgra, mean, spread, whole.mask);
     if (std::min({mean[0], mean[1], mean[2]}) > 235 && std::max({spread[0], spread[1], spread[2]}) < 8) {

@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,8 @@ enum class Transfer { Rotations, Feet };
 // Transfer from its spelling on the command line and in Python: "rotations" or "feet". Throws InputError
 // naming `option` (e.g. "--transfer") otherwise.
 Transfer transfer_from_string(const std::string& text, const std::string& option = "transfer");
+// InputError unless `matcher` is "default" or "paper".
+void check_matcher(const std::string& matcher);
 
 struct RetargetOptions {
   MatchOptions match;              // eta, gamma and pairs given by hand
@@ -129,8 +132,8 @@ public:
   // New matching weights and matcher ("default" or "paper"): re-matches and re-assigns triangles; the factor
   // is kept (it depends on the mesh and the constrained vertices only: the root's, the nodes' and, with foot
   // placement, the feet's, which stay unless the match moves them). The weights pick the paper matcher's
-  // pairs; the default matcher's come from the body plan, and the weights only score them. A match of fewer
-  // than three node pairs throws InputError and leaves the previous match in place.
+  // pairs; the default matcher's come from the body plan, and the weights only score them. A match with fewer
+  // than three node pairs that move the target throws InputError, everything left as it was.
   void set_matching(double eta, double gamma, const std::string& matcher);
   void set_weights(double eta, double gamma) { set_matching(eta, gamma, options_.matcher); }
   void set_matcher(const std::string& matcher) { set_matching(options_.match.eta, options_.match.gamma, matcher); }
@@ -156,8 +159,12 @@ public:
   double root_scale() const { return root_scale_; }
 
 private:
-  SkeletonMatch match_target() const; // the reference's corrected skeleton onto the target's, by options_
-  void rematch();   // match, chords, orientation, assignment, root; InputError under three node pairs
+  // The reference's corrected skeleton onto the target's, by o's matcher and weights.
+  SkeletonMatch match_target(const RetargetOptions& o) const;
+  std::set<int> parted() const; // target node ids where slit legs part
+  // InputError when fewer than three of the match's pairs move the target (not shared, not where legs part).
+  void check_pairs(const SkeletonMatch& match) const;
+  void rematch(SkeletonMatch match); // applies it: chords, orientation, assignment, root
   void factorise(); // the solver for the current root vertices
   void smooth_face_bones();
   void blend_weights();

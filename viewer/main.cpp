@@ -36,7 +36,7 @@ Placement fit(const Eigen::Vector4d& box, float x0, float y0, float w, float h, 
   const double bw = std::max(box(2) - box(0), 1.0), bh = std::max(box(3) - box(1), 1.0);
   const auto s = static_cast<float>(0.9 * std::min(w / bw, h / bh)) * view.zoom;
   const glm::vec2 centre((box(0) + box(2)) / 2, (box(1) + box(3)) / 2);
-  return {{s, s}, glm::vec2(x0 + w / 2 + view.pan_x, y0 + h / 2 + view.pan_y) - centre * s};
+  return {{s, s}, glm::vec2(x0 + w / 2 + view.pan_x, y0 + h / 2 + view.pan_y) - centre * s, {x0, y0, x0 + w, y0 + h}};
 }
 
 // x0 y0 x1 y1 of the given positions, grown by `grow` of its size on every side.
@@ -171,9 +171,9 @@ int main(int argc, char** argv) {
         const Placement ref_at = fit(ref_box, kPanel, 0, half, static_cast<float>(h), state);
         const Placement target_at =
             fit(target_box, kPanel + (state.reference ? half : 0), 0, half, static_cast<float>(h), state);
-        renderer.place(ref_mesh, ref_at.scale, ref_at.offset, state.reference);
+        renderer.place(ref_mesh, ref_at, state.reference);
         renderer.show_picture(ref_mesh, state.parts ? ref_parts : 0);
-        renderer.place(target_mesh, target_at.scale, target_at.offset);
+        renderer.place(target_mesh, target_at);
         const SceneOverlay overlay = scene_overlay(session, state, ref_at, target_at);
         renderer.set_lines(overlay.lines);
         ImDrawList* marks = ImGui::GetBackgroundDrawList();

@@ -182,9 +182,9 @@ void Renderer::set_positions(int mesh, const Eigen::MatrixX2d& V) {
   glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(p.size() * sizeof(float)), p.data());
 }
 
-void Renderer::place(int mesh, glm::vec2 scale, glm::vec2 offset, bool visible) {
+void Renderer::place(int mesh, const Placement& at, bool visible) {
   MeshBuffers& m = meshes_.at(static_cast<size_t>(mesh));
-  m.scale = scale, m.offset = offset, m.visible = visible;
+  m.at = at, m.visible = visible;
 }
 
 void Renderer::set_lines(const std::vector<LineVertex>& lines) {
@@ -211,10 +211,16 @@ void Renderer::draw(int width, int height, glm::vec2 screen, bool wireframe) con
   glUniform4f(u.colour, 0.2f, 0.2f, 0.2f, 0.35f);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  // Screen pixels to framebuffer pixels, rows bottom up.
+  const glm::vec2 pixel(static_cast<float>(width) / screen.x, static_cast<float>(height) / screen.y);
+  glEnable(GL_SCISSOR_TEST);
   for (const auto& m : meshes_) {
     if (!m.visible) continue;
-    glUniform2f(u.scale, m.scale.x, m.scale.y);
-    glUniform2f(u.offset, m.offset.x, m.offset.y);
+    const glm::vec4 box = glm::clamp(m.at.box, glm::vec4(0), glm::vec4(screen, screen));
+    glScissor(static_cast<GLint>(box.x * pixel.x), static_cast<GLint>((screen.y - box.w) * pixel.y),
+              static_cast<GLsizei>((box.z - box.x) * pixel.x), static_cast<GLsizei>((box.w - box.y) * pixel.y));
+    glUniform2f(u.scale, m.at.scale.x, m.at.scale.y);
+    glUniform2f(u.offset, m.at.offset.x, m.at.offset.y);
     glUniform2f(u.size, m.size.x, m.size.y);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, m.textures[static_cast<size_t>(m.shown)]);
@@ -228,6 +234,7 @@ void Renderer::draw(int width, int height, glm::vec2 screen, bool wireframe) con
       glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     }
   }
+  glDisable(GL_SCISSOR_TEST); // the lines come clipped (scene_overlay), the correspondences across
   glUseProgram(line_program_);
   glUniformMatrix4fv(line_screen_, 1, GL_FALSE, glm::value_ptr(to_clip));
   glBindVertexArray(line_vao_);

@@ -34,8 +34,8 @@ public:
   void show_picture(int mesh, int picture);
   // Per frame: V  #V by 2 positions, uploaded into the existing buffer.
   void set_positions(int mesh, const Eigen::MatrixX2d& V);
-  // Where mesh `mesh` goes on the screen: its pixel p at p * scale + offset; drawn only when visible.
-  void place(int mesh, glm::vec2 scale, glm::vec2 offset, bool visible = true);
+  // Where mesh `mesh` goes on the screen (clipped to the placement's box); drawn only when visible.
+  void place(int mesh, const Placement& at, bool visible = true);
   // Line segments, two vertices each, replacing the last set.
   void set_lines(const std::vector<LineVertex>& lines);
 
@@ -49,7 +49,8 @@ private:
     std::vector<GLuint> textures;
     int shown = 0; // the texture drawn
     GLsizei count = 0, vertices = 0;
-    glm::vec2 size{1, 1}, scale{1, 1}, offset{0, 0};
+    glm::vec2 size{1, 1};
+    Placement at;
     bool visible = true;
   };
   std::vector<MeshBuffers> meshes_;

@@ -1,5 +1,6 @@
 #include "scene.h"
 
+#include <algorithm>
 #include <map>
 
 namespace retarget2d::viewer {
@@ -7,21 +8,46 @@ namespace {
 
 const glm::vec4 kBone(0.1f, 0.55f, 0.15f, 1), kMatch(0.2f, 0.35f, 0.9f, 0.6f);
 
-// Node id -> screen position, and the skeleton's bones as segments between them.
+// The part of segment a-b inside `box` (Liang and Barsky's clip); false when none is.
+bool clip(glm::vec2& a, glm::vec2& b, const glm::vec4& box) {
+  float t0 = 0, t1 = 1;
+  const glm::vec2 d = b - a;
+  const float p[4] = {-d.x, d.x, -d.y, d.y}, q[4] = {a.x - box.x, box.z - a.x, a.y - box.y, box.w - a.y};
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0) {
+      if (q[k] < 0) return false;
+      continue;
+    }
+    const float t = q[k] / p[k];
+    if (p[k] < 0) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+    if (t0 > t1) return false;
+  }
+  const glm::vec2 from = a;
+  a = from + t0 * d, b = from + t1 * d;
+  return true;
+}
+
+// Node id -> screen position for the nodes in the placement's box (their marks), and the skeleton's bones
+// as segments, clipped to it.
 std::map<int, glm::vec2> place_nodes(const Skeleton& s, const Eigen::MatrixX2d& at, const Placement& p,
                                      bool bones, SceneOverlay& out) {
-  std::map<int, glm::vec2> by_id;
+  std::map<int, glm::vec2> all, shown;
   for (size_t i = 0; i < s.nodes.size(); ++i) {
     const glm::vec2 q = p.at(at(static_cast<Eigen::Index>(i), 0), at(static_cast<Eigen::Index>(i), 1));
-    by_id[s.nodes[i].id] = q;
+    all[s.nodes[i].id] = q;
+    if (!p.holds(q)) continue;
+    shown[s.nodes[i].id] = q;
     out.nodes.push_back({q, s.nodes[i].label});
   }
   if (bones)
     for (const auto& b : s.bones) {
-      out.lines.push_back({by_id.at(b.from), kBone});
-      out.lines.push_back({by_id.at(b.to), kBone});
+      glm::vec2 from = all.at(b.from), to = all.at(b.to);
+      if (!clip(from, to, p.box)) continue;
+      out.lines.push_back({from, kBone});
+      out.lines.push_back({to, kBone});
     }
-  return by_id;
+  return shown;
 }
 
 } // namespace

@@ -15,10 +15,13 @@ struct LineVertex {
   glm::vec4 colour;   // RGBA, 0 to 1
 };
 
-// Where a character goes on the screen: its pixel p at p * scale + offset.
+// Where a character goes on the screen: its pixel p at p * scale + offset, within `box` (x0, y0, x1, y1 in
+// screen pixels), to which its mesh, its bones and its marks are clipped (zoomed in, each stays in its half).
 struct Placement {
   glm::vec2 scale{1, 1}, offset{0, 0};
+  glm::vec4 box{-1e30f, -1e30f, 1e30f, 1e30f};
   glm::vec2 at(double x, double y) const { return glm::vec2(x, y) * scale + offset; }
+  bool holds(glm::vec2 q) const { return q.x >= box.x && q.y >= box.y && q.x <= box.z && q.y <= box.w; }
 };
 
 struct NodeMark {
@@ -32,7 +35,8 @@ struct SceneOverlay {
 };
 
 // The overlay of the session's shown frame (empty before the first solve): the reference (at `reference`,
-// left out when state.reference is off, with its correspondences) and the target (at `target`).
+// left out when state.reference is off, with its correspondences) and the target (at `target`), each clipped
+// to its placement's box; a correspondence only between two marks in their boxes.
 SceneOverlay scene_overlay(const Session& session, const ViewState& state, const Placement& reference,
                            const Placement& target);
 

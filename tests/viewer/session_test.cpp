@@ -103,6 +103,17 @@ TEST(ViewerSession, OverlayDrawsSkeletonsCorrespondencesAndLabels) {
   const SceneOverlay alone = scene_overlay(s, state, left, right);
   EXPECT_EQ(alone.lines.size(), 2 * target.bones.size());
   EXPECT_EQ(alone.nodes.size(), target.nodes.size());
+
+  // Zoomed in, each character keeps to its box: the target's marks and bones in the box's left half only.
+  Placement half = right;
+  const glm::vec2 middle = half.at(s.shown().nodes.col(0).mean(), s.shown().nodes.col(1).mean());
+  half.box = {-1e30f, -1e30f, middle.x, 1e30f};
+  const SceneOverlay clipped = scene_overlay(s, state, left, half);
+  EXPECT_GT(clipped.nodes.size(), 0u);
+  EXPECT_LT(clipped.nodes.size(), target.nodes.size());
+  EXPECT_GT(clipped.lines.size(), 0u);
+  for (const auto& n : clipped.nodes) EXPECT_LE(n.at.x, middle.x);
+  for (const auto& v : clipped.lines) EXPECT_LE(v.position.x, middle.x + 1e-3f);
 }
 
 // The reference's parts picture: its texture's frame, each part in its own colour, transparent off the mesh.

@@ -30,15 +30,6 @@ using namespace retarget2d::viewer;
 
 constexpr float kPanel = 350; // screen pixels kept free for the panel on the left
 
-// A character's box (its pixels) fitted into a screen box, centred, with a margin; then the view's zoom
-// about the screen box's middle and its pan.
-Placement fit(const Eigen::Vector4d& box, float x0, float y0, float w, float h, const ViewState& view) {
-  const double bw = std::max(box(2) - box(0), 1.0), bh = std::max(box(3) - box(1), 1.0);
-  const auto s = static_cast<float>(0.9 * std::min(w / bw, h / bh)) * view.zoom;
-  const glm::vec2 centre((box(0) + box(2)) / 2, (box(1) + box(3)) / 2);
-  return {{s, s}, glm::vec2(x0 + w / 2 + view.pan_x, y0 + h / 2 + view.pan_y) - centre * s, {x0, y0, x0 + w, y0 + h}};
-}
-
 // x0 y0 x1 y1 of the given positions, grown by `grow` of its size on every side.
 Eigen::Vector4d box(const std::vector<Eigen::MatrixX2d>& sets, double grow) {
   Eigen::Vector2d lo = sets[0].colwise().minCoeff(), hi = sets[0].colwise().maxCoeff();
@@ -157,20 +148,20 @@ int main(int argc, char** argv) {
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
+        // Laid out in window coordinates, ImGui's; drawn into the framebuffer, larger on a high-DPI screen.
+        const float half = std::max(static_cast<float>(w) - kPanel, 1.0f) / (state.reference ? 2.0f : 1.0f);
+        const glm::vec4 ref_view(kPanel, 0, kPanel + half, h), target_view(w - half, 0, w, h);
         const RetargetFrame& shown = session.shown();
         draw_panels(state, {rt.frames(), shown.solve_ms, shown.flipped, static_cast<int>(rt.match().pairs.size()),
-                            rt.match().confidence, session.message(), session.message_is_error(), &console.log()});
+                            rt.match().confidence, session.message(), session.message_is_error(), &console.log(),
+                            {ref_view, target_view}});
         // The work, once, after the UI: the console's line first (it edits the state as the panels do).
         if (state.command_dirty) {
           console.run(state.command.data(), state, session);
           state.command.fill('\0'), state.command_dirty = false;
         }
         if (session.update(state)) show();
-        // Laid out in window coordinates, ImGui's; drawn into the framebuffer, larger on a high-DPI screen.
-        const float half = std::max(static_cast<float>(w) - kPanel, 1.0f) / (state.reference ? 2.0f : 1.0f);
-        const Placement ref_at = fit(ref_box, kPanel, 0, half, static_cast<float>(h), state);
-        const Placement target_at =
-            fit(target_box, kPanel + (state.reference ? half : 0), 0, half, static_cast<float>(h), state);
+        const Placement ref_at = fit(ref_box, ref_view, state), target_at = fit(target_box, target_view, state);
         renderer.place(ref_mesh, ref_at, state.reference);
         renderer.show_picture(ref_mesh, state.parts ? ref_parts : 0);
         renderer.place(target_mesh, target_at);

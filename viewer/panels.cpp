@@ -14,7 +14,19 @@ namespace {
 void input(ViewState& s, const PanelInfo& info) {
   const ImGuiIO& io = ImGui::GetIO();
   if (!io.WantCaptureMouse) {
-    if (io.MouseWheel != 0) s.zoom = std::clamp(s.zoom * std::pow(1.15f, io.MouseWheel), kMinZoom, kMaxZoom);
+    if (io.MouseWheel != 0) {
+      const float zoom = std::clamp(s.zoom * std::pow(1.15f, io.MouseWheel), kMinZoom, kMaxZoom);
+      // The point under the cursor stays under it: the view zooms about its middle, so the pan moves by what
+      // the zoom moves that point.
+      const glm::vec2 m(io.MousePos.x, io.MousePos.y), pan(s.pan_x, s.pan_y);
+      for (const glm::vec4& v : info.views)
+        if (m.x >= v.x && m.x <= v.z && m.y >= v.y && m.y <= v.w) {
+          const glm::vec2 c((v.x + v.z) / 2, (v.y + v.w) / 2), moved = (m - c) - (m - c - pan) * (zoom / s.zoom);
+          s.pan_x = moved.x, s.pan_y = moved.y;
+          break;
+        }
+      s.zoom = zoom;
+    }
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0)) s.pan_x += io.MouseDelta.x, s.pan_y += io.MouseDelta.y;
   }
   if (io.WantTextInput) return;

@@ -3,6 +3,8 @@
 // happens in Session::update, after the UI).
 #include "session.h"
 
+#include <glm/glm.hpp>
+
 #include <string>
 #include <vector>
 
@@ -17,6 +19,9 @@ struct PanelInfo {
   std::string message; // what the last change or export came to (Session::message)
   bool error = false;   // the message says why something was refused
   const std::vector<std::string>* console = nullptr; // the console's log; no console window without it
+  // The screen boxes the characters are drawn in (x0 y0 x1 y1): the wheel zooms about the point under the
+  // cursor in the one it is over.
+  std::vector<glm::vec4> views;
 };
 
 // One window, a section per concern: timeline, matching, transfer, display, export, the last solve; and the

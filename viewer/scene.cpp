@@ -52,6 +52,15 @@ std::map<int, glm::vec2> place_nodes(const Skeleton& s, const Eigen::MatrixX2d& 
 
 } // namespace
 
+Placement fit(const Eigen::Vector4d& box, const glm::vec4& view, const ViewState& state) {
+  const double bw = std::max(box(2) - box(0), 1.0), bh = std::max(box(3) - box(1), 1.0);
+  const float w = view.z - view.x, h = view.w - view.y;
+  const auto s = static_cast<float>(0.9 * std::min(w / bw, h / bh)) * state.zoom;
+  const glm::vec2 centre((box(0) + box(2)) / 2, (box(1) + box(3)) / 2);
+  const glm::vec2 middle((view.x + view.z) / 2 + state.pan_x, (view.y + view.w) / 2 + state.pan_y);
+  return {{s, s}, middle - centre * s, view};
+}
+
 SceneOverlay scene_overlay(const Session& session, const ViewState& state, const Placement& reference,
                            const Placement& target) {
   SceneOverlay out;

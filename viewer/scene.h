@@ -24,6 +24,10 @@ struct Placement {
   bool holds(glm::vec2 q) const { return q.x >= box.x && q.y >= box.y && q.x <= box.z && q.y <= box.w; }
 };
 
+// A character's box (its pixels, x0 y0 x1 y1) fitted into the screen box `view` (x0 y0 x1 y1), centred with a
+// margin, then zoomed about the view's middle and panned as `state` says; clipped to the view.
+Placement fit(const Eigen::Vector4d& box, const glm::vec4& view, const ViewState& state);
+
 struct NodeMark {
   glm::vec2 at; // screen pixels
   char label;   // 'A', 'C' or 'E'

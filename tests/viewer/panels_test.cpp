@@ -1,5 +1,6 @@
 // The panels without a window: ImGui fed input by hand, as a backend would, and the state they leave.
 #include "panels.h"
+#include "scene.h"
 
 #include <gtest/gtest.h>
 #include <imgui.h>
@@ -56,7 +57,7 @@ protected:
     return false;
   }
 
-  PanelInfo info{24, 0.3, 0, 21, 0.46, "", false, nullptr};
+  PanelInfo info{24, 0.3, 0, 21, 0.46, "", false, nullptr, {}};
 };
 
 bool same(const ViewState& a, const ViewState& b) {
@@ -141,4 +142,28 @@ TEST_F(Panels, TheWheelZoomsAndADragPansOverTheCharactersOnly) {
   io.MouseWheel = 0;
   EXPECT_EQ(state.zoom, zoom);
   EXPECT_FALSE(state.match_dirty || state.beta_dirty || state.transfer_dirty);
+}
+
+// Zooming keeps the character's pixel under the cursor under it, in and out.
+TEST_F(Panels, TheWheelZoomsAboutThePointUnderTheCursor) {
+  info.views = {{350, 0, 815, 720}, {815, 0, 1280, 720}};
+  ViewState state;
+  const Eigen::Vector4d box(0, 0, 1000, 600); // a character's pixels
+  const glm::vec2 m(900, 400);
+  const auto under = [&] { // the character's pixel under the cursor, in the target's view
+    const Placement p = fit(box, info.views[1], state);
+    return (m - p.offset) / p.scale;
+  };
+  const glm::vec2 before = under();
+  ImGuiIO& io = ImGui::GetIO();
+  for (const float wheel : {3.0f, -5.0f}) {
+    mouse(state, ImVec2(m.x, m.y), false);
+    io.MouseWheel = wheel;
+    mouse(state, ImVec2(m.x, m.y), false);
+    io.MouseWheel = 0;
+    EXPECT_NEAR(state.zoom, std::pow(1.15f, wheel == 3 ? 3.0f : -2.0f), 1e-4);
+    EXPECT_NEAR(under().x, before.x, 1e-2);
+    EXPECT_NEAR(under().y, before.y, 1e-2);
+  }
+  EXPECT_NE(state.pan_x, 0); // the cursor is off the view's middle: the pan moved
 }

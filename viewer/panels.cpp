@@ -1,5 +1,7 @@
 #include "panels.h"
 
+#include "scene.h"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -20,7 +22,7 @@ void input(ViewState& s, const PanelInfo& info) {
       // the zoom moves that point.
       const glm::vec2 m(io.MousePos.x, io.MousePos.y), pan(s.pan_x, s.pan_y);
       for (const glm::vec4& v : info.views)
-        if (m.x >= v.x && m.x <= v.z && m.y >= v.y && m.y <= v.w) {
+        if (inside(m, v)) {
           const glm::vec2 c((v.x + v.z) / 2, (v.y + v.w) / 2), moved = (m - c) - (m - c - pan) * (zoom / s.zoom);
           s.pan_x = moved.x, s.pan_y = moved.y;
           break;

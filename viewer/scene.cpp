@@ -36,7 +36,7 @@ std::map<int, glm::vec2> place_nodes(const Skeleton& s, const Eigen::MatrixX2d& 
   for (size_t i = 0; i < s.nodes.size(); ++i) {
     const glm::vec2 q = p.at(at(static_cast<Eigen::Index>(i), 0), at(static_cast<Eigen::Index>(i), 1));
     all[s.nodes[i].id] = q;
-    if (!p.holds(q)) continue;
+    if (!inside(q, p.box)) continue;
     shown[s.nodes[i].id] = q;
     out.nodes.push_back({q, s.nodes[i].label});
   }

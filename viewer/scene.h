@@ -15,13 +15,17 @@ struct LineVertex {
   glm::vec4 colour;   // RGBA, 0 to 1
 };
 
+// Whether screen point q lies in `box` (x0, y0, x1, y1).
+inline bool inside(glm::vec2 q, const glm::vec4& box) {
+  return q.x >= box.x && q.y >= box.y && q.x <= box.z && q.y <= box.w;
+}
+
 // Where a character goes on the screen: its pixel p at p * scale + offset, within `box` (x0, y0, x1, y1 in
 // screen pixels), to which its mesh, its bones and its marks are clipped (zoomed in, each stays in its half).
 struct Placement {
   glm::vec2 scale{1, 1}, offset{0, 0};
   glm::vec4 box{-1e30f, -1e30f, 1e30f, 1e30f};
   glm::vec2 at(double x, double y) const { return glm::vec2(x, y) * scale + offset; }
-  bool holds(glm::vec2 q) const { return q.x >= box.x && q.y >= box.y && q.x <= box.z && q.y <= box.w; }
 };
 
 // A character's box (its pixels, x0 y0 x1 y1) fitted into the screen box `view` (x0 y0 x1 y1), centred with a

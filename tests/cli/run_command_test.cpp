@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -54,6 +55,27 @@ TEST(CliRun, TheHorsesGallopOntoTheCamelWithEveryExport) {
   EXPECT_EQ(test::gif_frame_count(out + "/animation.gif"), 24);
   // Nothing left beside it.
   for (const auto& e : fs::directory_iterator(tmp.path())) EXPECT_EQ(e.path().filename(), "camel");
+}
+
+// A big drawing: its frames' PNGs whole, its video at most 1920 pixels a side (the frames it holds bounded).
+TEST(CliRun, ABigDrawingsVideoIsAtMost1920PixelsASide) {
+  test::TempDir tmp;
+  cv::Mat camel = cv::imread(data + "/characters/camel/image.png", cv::IMREAD_UNCHANGED), big;
+  cv::resize(camel, big, {}, 2.5, 2.5, cv::INTER_CUBIC);
+  cv::imwrite(tmp.file("big.png"), big);
+  const std::string out = tmp.file("big");
+  const auto r = test::run_cli("run --reference '" + data + "/motions/horse-walk' --target " + tmp.file("big.png") +
+                               " -o " + out + " --formats png,mp4");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const cv::Mat frame = cv::imread(out + "/frames/frame_0001.png", cv::IMREAD_UNCHANGED);
+  ASSERT_GT(std::max(frame.cols, frame.rows), 1920);
+  cv::VideoCapture video(out + "/animation.mp4");
+  ASSERT_TRUE(video.isOpened());
+  const double w = video.get(cv::CAP_PROP_FRAME_WIDTH), h = video.get(cv::CAP_PROP_FRAME_HEIGHT);
+  EXPECT_LE(std::max(w, h), 1920);
+  EXPECT_GE(std::max(w, h), 1900);
+  EXPECT_NEAR(w / h, static_cast<double>(frame.cols) / frame.rows, 0.01); // shrunk, not cropped
+  EXPECT_EQ(test::video_frame_count(out + "/animation.mp4"), 24);
 }
 
 TEST(CliRun, AskedFormatsOnlyAndTheOutdirReplacedWhole) {

@@ -16,13 +16,21 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <random>
 #include <sstream>
 
 namespace retarget2d {
+namespace {
+
+constexpr int kVideoSide = 1920;       // pixels: what players show
+constexpr double kVideoBytes = 1024e6; // the frames the videos and the sheet are made of, all together
+
+} // namespace
 
 RunExport run_export_formats(const std::string& list, const std::string& option) {
   RunExport e;
@@ -139,6 +147,14 @@ RunReport write_run(const Retargeter& rt, const cv::Mat& texture, const std::str
     if (options.png) fs::create_directory(tmp.path / "frames");
     const std::vector<bool> beside = slit_faces(texture, V0, F);
     const std::vector<std::vector<int>> gussets = boundary_along(options.flanks, V0, F);
+    // The videos and the sheet hold every frame at once, at most kVideoSide pixels on the longer side and
+    // kVideoBytes in all (the frames' PNGs are written whole, one at a time): a 7221-pixel drawing held 24
+    // full frames, 5.7 GB.
+    const double fits = std::sqrt(kVideoBytes / (4.0 * n * canvas.area()));
+    const double shrink =
+        std::min({1.0, kVideoSide / static_cast<double>(std::max(canvas.width, canvas.height)), fits});
+    const cv::Size held(std::max(2, 2 * static_cast<int>(canvas.width * shrink / 2)),
+                        std::max(2, 2 * static_cast<int>(canvas.height * shrink / 2)));
     for (int t = 0; t < n; ++t) {
       const Eigen::MatrixX2d V = frames[static_cast<size_t>(t)].V.rowwise() - lo.transpose();
       cv::Mat image =
@@ -148,6 +164,7 @@ RunReport write_run(const Retargeter& rt, const cv::Mat& texture, const std::str
         std::snprintf(name, sizeof name, "frame_%04d.png", t + 1);
         write_image(image, (tmp.path / "frames" / name).string());
       }
+      if (held != canvas) cv::resize(image, image, held, 0, 0, cv::INTER_AREA);
       images.push_back(std::move(image)); // for the videos and the sheet
       progress("render", t + 1);
     }

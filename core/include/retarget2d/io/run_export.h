@@ -30,8 +30,9 @@ struct RunReport {
 
 // Every frame of `retargeter` into OUTDIR (see the interface): report.json, match.json, mesh/base.obj and
 // mesh/frame_NNNN.obj, frames/frame_NNNN.png (the target textured with its own picture on a transparent
-// canvas that holds every frame), animation.mp4 and animation.gif as asked; with png also match.png (the
-// matched skeletons) and sheet.png (eight frames, the reference's over the target's). Everything is written into a
+// canvas that holds every frame), animation.mp4 and animation.gif as asked (at most 1920 pixels a side, and
+// smaller for long motions, so that their frames fit in 1 GB); with png also match.png (the matched
+// skeletons) and sheet.png (eight frames, the reference's over the target's). Everything is written into a
 // temporary folder beside OUTDIR and renamed onto it when whole (an OUTDIR already there is replaced only
 // then). Throws InputError when OUTDIR's folder cannot be written.
 //   texture  BGRA picture the target mesh was cut from (its vertices are pixels of it)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace retarget2d {
@@ -82,33 +83,47 @@ cv::Mat render_textured(const cv::Mat& texture, const Eigen::MatrixX2d& T, const
   std::vector<int> faces = order;
   if (faces.empty())
     for (int f = 0; f < F.rows(); ++f) faces.push_back(f);
+  struct Face {
+    Eigen::Vector2d a, ta, tb, tc;
+    Eigen::Matrix2d inverse; // position - a -> barycentrics of b and c
+    int x0, x1, y0, y1;      // pixels its box covers on the canvas
+  };
+  std::vector<Face> drawn; // in drawing order, collapsed ones left out (they cover no pixel)
   for (const int f : faces) {
     const Eigen::Vector2d a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
     Eigen::Matrix2d E;
     E << b - a, c - a;
-    const double det = E.determinant();
-    if (std::abs(det) < 1e-12) continue; // collapsed: covers no pixel
-    const Eigen::Matrix2d Einv = E.inverse();
-    const int x0 = std::max(0, static_cast<int>(std::floor(std::min({a.x(), b.x(), c.x()}))));
-    const int x1 = std::min(canvas.width - 1, static_cast<int>(std::ceil(std::max({a.x(), b.x(), c.x()}))));
-    const int y0 = std::max(0, static_cast<int>(std::floor(std::min({a.y(), b.y(), c.y()}))));
-    const int y1 = std::min(canvas.height - 1, static_cast<int>(std::ceil(std::max({a.y(), b.y(), c.y()}))));
-    const Eigen::Vector2d ta = T.row(F(f, 0)), tb = T.row(F(f, 1)), tc = T.row(F(f, 2));
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) {
-        const Eigen::Vector2d l = Einv * (Eigen::Vector2d(x + 0.5, y + 0.5) - a); // barycentrics of b and c
-        constexpr double kEps = -1e-9; // shared edges covered by both triangles: no cracks
-        if (l.x() < kEps || l.y() < kEps || l.x() + l.y() > 1 - kEps) continue;
-        const Eigen::Vector2d t = ta + l.x() * (tb - ta) + l.y() * (tc - ta);
-        const cv::Vec4d s = sample(texture, t.x(), t.y());
-        const double alpha = s[3] / 255;
-        if (alpha <= 0) continue;
-        cv::Vec4b& d = out.at<cv::Vec4b>(y, x);
-        const double da = d[3] / 255.0, oa = alpha + da * (1 - alpha);
-        for (int k = 0; k < 3; ++k) d[k] = cv::saturate_cast<uchar>((s[k] * alpha + d[k] * da * (1 - alpha)) / oa);
-        d[3] = cv::saturate_cast<uchar>(255 * oa);
-      }
+    if (std::abs(E.determinant()) < 1e-12) continue;
+    drawn.push_back({a, T.row(F(f, 0)), T.row(F(f, 1)), T.row(F(f, 2)), E.inverse(),
+                     std::max(0, static_cast<int>(std::floor(std::min({a.x(), b.x(), c.x()})))),
+                     std::min(canvas.width - 1, static_cast<int>(std::ceil(std::max({a.x(), b.x(), c.x()})))),
+                     std::max(0, static_cast<int>(std::floor(std::min({a.y(), b.y(), c.y()})))),
+                     std::min(canvas.height - 1, static_cast<int>(std::ceil(std::max({a.y(), b.y(), c.y()}))))});
   }
+  // Bands of rows in parallel, each drawing every face in order over its own rows: the same pixels, in the
+  // same order, as one pass (a 7221-pixel drawing took 2.8 s a frame in one).
+  const int bands = std::clamp(4 * cv::getNumThreads(), 1, std::max(1, canvas.height));
+  cv::parallel_for_(cv::Range(0, bands), [&](const cv::Range& range) {
+    for (int band = range.start; band < range.end; ++band) {
+      const int top = canvas.height * band / bands, bottom = canvas.height * (band + 1) / bands - 1;
+      for (const Face& face : drawn)
+        for (int y = std::max(face.y0, top); y <= std::min(face.y1, bottom); ++y)
+          for (int x = face.x0; x <= face.x1; ++x) {
+            const Eigen::Vector2d l = face.inverse * (Eigen::Vector2d(x + 0.5, y + 0.5) - face.a);
+            constexpr double kEps = -1e-9; // shared edges covered by both triangles: no cracks
+            if (l.x() < kEps || l.y() < kEps || l.x() + l.y() > 1 - kEps) continue;
+            const Eigen::Vector2d t = face.ta + l.x() * (face.tb - face.ta) + l.y() * (face.tc - face.ta);
+            const cv::Vec4d s = sample(texture, t.x(), t.y());
+            const double alpha = s[3] / 255;
+            if (alpha <= 0) continue;
+            cv::Vec4b& d = out.at<cv::Vec4b>(y, x);
+            const double da = d[3] / 255.0, oa = alpha + da * (1 - alpha);
+            for (int k = 0; k < 3; ++k)
+              d[k] = cv::saturate_cast<uchar>((s[k] * alpha + d[k] * da * (1 - alpha)) / oa);
+            d[3] = cv::saturate_cast<uchar>(255 * oa);
+          }
+    }
+  });
   return out;
 }
 

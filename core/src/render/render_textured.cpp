@@ -101,7 +101,7 @@ cv::Mat render_textured(const cv::Mat& texture, const Eigen::MatrixX2d& T, const
                      std::min(canvas.height - 1, static_cast<int>(std::ceil(std::max({a.y(), b.y(), c.y()}))))});
   }
   // Bands of rows in parallel, each drawing every face in order over its own rows: the same pixels, in the
-  // same order, as one pass (a 7221-pixel drawing took 2.8 s a frame in one).
+  // same order, as one pass.
   const int bands = std::clamp(4 * cv::getNumThreads(), 1, std::max(1, canvas.height));
   cv::parallel_for_(cv::Range(0, bands), [&](const cv::Range& range) {
     for (int band = range.start; band < range.end; ++band) {

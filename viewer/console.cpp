@@ -2,6 +2,7 @@
 
 #include "retarget2d/error.h"
 #include "retarget2d/transfer/bone_changes.h"
+#include "retarget2d/transfer/retargeter.h"
 
 #include <pybind11/eigen.h>
 #include <pybind11/embed.h>
@@ -45,7 +46,7 @@ PYBIND11_EMBEDDED_MODULE(retarget2d_viewer, m) {
       .def_property(
           "matcher", [](const View& v) { return v.state->paper ? "paper" : "default"; },
           [](View& v, const std::string& m) {
-            if (m != "default" && m != "paper") throw py::value_error("matcher " + m + ": must be default or paper");
+            retarget2d::check_matcher(m);
             v.state->paper = m == "paper", v.state->match_dirty = true;
           })
       .def_property(

@@ -39,24 +39,18 @@ TargetCharacter target_from_image(const Image& image, const std::string& name, c
     }
     out.mesh = mesh_from_foreground(cut, image.bgra.cols, image.bgra.rows, options);
     out.skeleton = first;
-    out.texture = image.bgra.clone(); // merged into below: the caller's image stays as it was
-    if (whole.source != ForegroundMask::Source::Alpha) {
-      // The mask's edge softened by about a pixel, as a drawing's own alpha would be.
-      std::vector<cv::Mat> channels;
-      cv::split(image.bgra, channels);
-      cv::GaussianBlur(whole.mask, channels[3], cv::Size(), 0.7);
-      cv::merge(channels, out.texture);
-    }
-    // A silhouette drawn in flat white (MPEG-7's masks are white on black) would vanish on the white its
-    // frames are shown on: it is shown mid grey, as the contact sheet shows a reference without a picture.
+    // The texture is the drawing's own channels, copied (the caller's image stays as it was), with two
+    // changes where needed: without its own alpha, the mask softened by about a pixel, as a drawing's own
+    // alpha would be; a silhouette in flat white (MPEG-7's masks are white on black), which would vanish on
+    // the white its frames are shown on, drawn mid grey, as the contact sheet shows a reference without one.
+    std::vector<cv::Mat> channels;
+    cv::split(image.bgra, channels);
+    if (whole.source != ForegroundMask::Source::Alpha) cv::GaussianBlur(whole.mask, channels[3], cv::Size(), 0.7);
     cv::Scalar mean, spread;
     cv::meanStdDev(image.bgra, mean, spread, whole.mask);
-    if (std::min({mean[0], mean[1], mean[2]}) > 235 && std::max({spread[0], spread[1], spread[2]}) < 8) {
-      std::vector<cv::Mat> channels;
-      cv::split(out.texture, channels);
+    if (std::min({mean[0], mean[1], mean[2]}) > 235 && std::max({spread[0], spread[1], spread[2]}) < 8)
       for (int c = 0; c < 3; ++c) channels[static_cast<size_t>(c)].setTo(128);
-      cv::merge(channels, out.texture);
-    }
+    cv::merge(channels, out.texture);
   } catch (const InputError& e) {
     if (std::string(e.what()).rfind(name, 0) == 0) throw;
     rethrow_with_file(name, e);
